@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(sprout VERSION 0.1.0 DESCRIPTION "UAV 3-D path planning over terrain through threat zones"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SPROUT_WERROR "Treat compiler warnings as errors" ON)
+option(SPROUT_BUILD_TESTS "Build the doctest suite" ON)
+option(SPROUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Every sprout target links this for one consistent set of warnings.
+add_library(sprout_warnings INTERFACE)
+target_compile_options(sprout_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${SPROUT_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GDAL CONFIG REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(cli)
+
+if(SPROUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

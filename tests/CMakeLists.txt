@@ -1,0 +1,21 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+
+# One doctest executable holds every unit suite (test_*.cpp); CTest sees each test case.
+file(GLOB SPROUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES})
+target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sprout_tests PRIVATE sprout::core doctest::doctest GDAL::GDAL sprout_warnings)
+
+# Tests may read the team's shared data beside the project; a user's clone has none, and those
+# tests then report themselves skipped (they print "SKIPPED:").
+get_filename_component(SPROUT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+target_compile_definitions(sprout_tests PRIVATE
+  SPROUT_SHARED_DATA_DIR="${SPROUT_SHARED_DATA_DIR}"
+  SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
+add_dependencies(sprout_tests sprout)
+
+doctest_discover_tests(sprout_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
