@@ -1,0 +1,20 @@
+#pragma once
+// The subcommands of `sprout`. Each adds its subcommand and options to the app and returns the
+// subcommand with the action to run once the arguments are parsed (it returns the exit code).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace sprout::cli {
+
+using Action = std::function<int()>;
+
+struct Command {
+  CLI::App* app;
+  Action run;
+};
+
+Command add_validate_command(CLI::App& app);
+Command add_eval_command(CLI::App& app);
+
+}  // namespace sprout::cli

@@ -1,0 +1,83 @@
+// `sprout validate SCENARIO`: check a scenario and summarise what sprout derived from it.
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "output.hpp"
+#include "scenario_argument.hpp"
+#include "sprout/scenario_io.hpp"
+
+namespace sprout::cli {
+namespace {
+
+struct ValidateOptions {
+  std::string scenario = "paper";
+  bool json = false;
+};
+
+void print_summary(const Scenario& s) {
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "scenario '" << s.name << "' is valid\n";
+  std::cout << "  bounds   x [" << s.bounds.min.x() << ", " << s.bounds.max.x() << "]  y ["
+            << s.bounds.min.y() << ", " << s.bounds.max.y() << "]  z [" << s.bounds.min.z()
+            << ", " << s.bounds.max.z() << "]\n";
+  std::cout << "  start    (" << s.start.x() << ", " << s.start.y() << ", " << s.start.z()
+            << ")  target (" << s.target.x() << ", " << s.target.y() << ", " << s.target.z()
+            << ")\n";
+  if (s.terrain) {
+    std::cout << "  terrain  " << s.terrain->cols() << " x " << s.terrain->rows()
+              << " nodes, cell " << s.terrain->cell_size() << " m, heights "
+              << s.terrain->min_height() << " .. " << s.terrain->max_height() << " m\n";
+  } else {
+    std::cout << "  terrain  none\n";
+  }
+  std::cout << "  threats  " << s.zones.size()
+            << " (R_o obstacle, r expansion eq.18, R_hard collision, L danger eq.19)\n";
+  for (std::size_t i = 0; i < s.zones.size(); ++i) {
+    const auto& z = s.zones[i];
+    std::cout << "    [" << i << "] " << (z.shape == ThreatShape::sphere ? "sphere  " : "cylinder")
+              << " R_o " << z.obstacle_radius << "  r " << z.radii.expansion << "  R_hard "
+              << z.radii.hard << "  L " << z.radii.danger << "\n";
+  }
+}
+
+nlohmann::json summary_json(const Scenario& s) {
+  nlohmann::json j = {{"valid", true}, {"scenario", scenario_to_json(s)}};
+  nlohmann::json zones = nlohmann::json::array();
+  for (const auto& z : s.zones) {
+    zones.push_back({{"obstacle_radius", z.obstacle_radius},
+                     {"expansion", z.radii.expansion},
+                     {"sphere_radius", z.radii.sphere},
+                     {"hard_radius", z.radii.hard},
+                     {"danger_radius", z.radii.danger}});
+  }
+  j["threat_radii"] = zones;
+  if (s.terrain) {
+    j["terrain"] = {{"rows", s.terrain->rows()},
+                    {"cols", s.terrain->cols()},
+                    {"cell_size", s.terrain->cell_size()},
+                    {"min_height", s.terrain->min_height()},
+                    {"max_height", s.terrain->max_height()}};
+  }
+  return j;
+}
+
+}  // namespace
+
+Command add_validate_command(CLI::App& app) {
+  auto options = std::make_shared<ValidateOptions>();
+  auto* command = app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
+  add_scenario_argument(*command, options->scenario);
+  command->add_flag("--json", options->json, "Print the summary as JSON");
+  return {command, [options] {
+            const Scenario s = resolve_scenario(options->scenario);
+            if (options->json) {
+              emit_json(summary_json(s), "");
+            } else {
+              print_summary(s);
+            }
+            return 0;
+          }};
+}
+
+}  // namespace sprout::cli

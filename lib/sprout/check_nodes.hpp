@@ -1,0 +1,45 @@
+#pragma once
+// The check nodes of a segment (cost-model §3): m = max(1, ceil(s / step)) equal steps, nodes
+// d_k = A + (k/m)(B - A), k = 0..m, with trapezoid weights (half at both ends).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "sprout/threat.hpp"
+#include "sprout/types.hpp"
+
+namespace sprout {
+
+struct SegmentNodes {
+  Vec3 a, delta;    // first node and B - A
+  double length;    // s_j
+  std::size_t m;    // number of steps; nodes are k = 0..m
+  double spacing;   // h_j = s_j / m
+
+  SegmentNodes(const Vec3& from, const Vec3& to, double step)
+      : a(from), delta(to - from), length(delta.norm()) {
+    m = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / step)));
+    spacing = length / static_cast<double>(m);
+  }
+  double t(std::size_t k) const { return static_cast<double>(k) / static_cast<double>(m); }
+  Vec3 node(std::size_t k) const { return a + t(k) * delta; }
+  // Trapezoid weight w_k of cost-model §4 (Z3's C_d).
+  double weight(std::size_t k) const { return (k == 0 || k == m) ? 0.5 * spacing : spacing; }
+};
+
+// A lower bound of the distance l (as the zone measures it) from any point of segment [a, b] to
+// the zone: the exact minimum over the continuous segment, ignoring a cylinder's z limits. Used to
+// skip (segment, threat) pairs that cannot reach a radius.
+inline double segment_distance_lower_bound(const ThreatZone& zone, const Vec3& a, const Vec3& b) {
+  Vec3 d = b - a;
+  Vec3 w = zone.center - a;
+  if (zone.shape == ThreatShape::cylinder) {
+    d.z() = 0;
+    w.z() = 0;
+  }
+  double dd = d.squaredNorm();
+  double t = dd > 0 ? std::clamp(w.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (w - t * d).norm();
+}
+
+}  // namespace sprout

@@ -1,0 +1,151 @@
+#include "sprout/path_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sprout/input_error.hpp"
+
+namespace sprout {
+namespace {
+
+constexpr std::size_t kMaxPoints = 1000000;
+
+bool parse_double(const std::string& text, double& out) {
+  std::size_t used = 0;
+  try {
+    out = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
+  return used == text.size() && std::isfinite(out);
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+Waypoints read_csv(const std::string& text, const std::string& name) {
+  Waypoints path;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    line = trim(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(trim(cell));
+    if (path.empty() && cells.size() >= 3 && cells[0] == "x" && cells[1] == "y" &&
+        cells[2] == "z") {
+      continue;  // the header
+    }
+    const std::string where = name + " line " + std::to_string(line_no);
+    if (cells.size() != 3) {
+      throw InputError("path",
+                       where + ": expected 3 columns x,y,z, got " + std::to_string(cells.size()));
+    }
+    Vec3 p;
+    for (int i = 0; i < 3; ++i) {
+      if (!parse_double(cells[static_cast<std::size_t>(i)], p[i])) {
+        throw InputError("path", where + ": '" + cells[static_cast<std::size_t>(i)] +
+                                     "' is not a finite number");
+      }
+    }
+    if (path.size() == kMaxPoints) {
+      throw InputError("path", name + ": more than 1000000 points (the limit of path points)");
+    }
+    path.push_back(p);
+  }
+  return path;
+}
+
+Waypoints read_json(const std::string& text, const std::string& name) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("path", name + " is not valid JSON: " + e.what());
+  }
+  const nlohmann::json* points = doc.is_array() ? &doc : nullptr;
+  if (doc.is_object() && doc.contains("path")) points = &doc["path"];
+  if (!points || !points->is_array()) {
+    throw InputError("path", name + ": expected a \"path\" array of [x, y, z] points");
+  }
+  if (points->size() > kMaxPoints) {
+    throw InputError("path", name + ": more than 1000000 points (the limit of path points)");
+  }
+  Waypoints path;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const auto& p = (*points)[i];
+    const std::string where = "path[" + std::to_string(i) + "]";
+    if (!p.is_array() || p.size() != 3) throw InputError(where, "expected [x, y, z]");
+    Vec3 q;
+    for (int a = 0; a < 3; ++a) {
+      const auto& v = p[static_cast<std::size_t>(a)];
+      if (!v.is_number() || !std::isfinite(v.get<double>())) {
+        throw InputError(where, "expected finite numbers, got " + v.dump());
+      }
+      q[a] = v.get<double>();
+    }
+    path.push_back(q);
+  }
+  return path;
+}
+
+}  // namespace
+
+Waypoints read_path_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("path", "cannot open file '" + file.string() + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const std::string first = trim(text).substr(0, 1);
+  Waypoints path = (first == "{" || first == "[") ? read_json(text, file.string())
+                                                  : read_csv(text, file.string());
+  if (path.size() < 2) {
+    throw InputError("path", file.string() + ": a path needs at least 2 points, got " +
+                                 std::to_string(path.size()));
+  }
+  return path;
+}
+
+void require_endpoints(const Scenario& s, const Waypoints& path) {
+  const double tolerance = 1e-6 * std::max(1.0, (s.bounds.max - s.bounds.min).maxCoeff());
+  auto same = [&](const Vec3& a, const Vec3& b) {
+    return (a - b).cwiseAbs().maxCoeff() <= tolerance;
+  };
+  auto fmt = [](const Vec3& p) {
+    std::ostringstream o;
+    o << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    return o.str();
+  };
+  if (!same(path.front(), s.start)) {
+    throw InputError("path",
+                     "the first point " + fmt(path.front()) + " is not the start " + fmt(s.start));
+  }
+  if (!same(path.back(), s.target)) {
+    throw InputError("path",
+                     "the last point " + fmt(path.back()) + " is not the target " + fmt(s.target));
+  }
+}
+
+Waypoints straight_path(const Scenario& s, std::size_t count) {
+  Waypoints path;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double t = count > 1 ? static_cast<double>(i) / static_cast<double>(count - 1) : 0.0;
+    path.push_back(s.start + t * (s.target - s.start));
+  }
+  if (count > 0) path.back() = s.target;
+  return path;
+}
+
+}  // namespace sprout
