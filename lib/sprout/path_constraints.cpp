@@ -1,0 +1,215 @@
+#include "sprout/path_constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "sprout/check_nodes.hpp"
+
+namespace sprout {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+void put(double* g, std::size_t slot, const Vec3& v) {
+  if (!g) return;
+  g[3 * slot] += v.x();
+  g[3 * slot + 1] += v.y();
+  g[3 * slot + 2] += v.z();
+}
+
+}  // namespace
+
+const char* to_string(ConstraintKind kind) {
+  switch (kind) {
+    case ConstraintKind::threat_clearance: return "threat_clearance";
+    case ConstraintKind::terrain_clearance: return "terrain_clearance";
+    case ConstraintKind::altitude_min: return "altitude_min";
+    case ConstraintKind::altitude_max: return "altitude_max";
+    case ConstraintKind::max_yaw: return "max_yaw";
+    case ConstraintKind::max_pitch: return "max_pitch";
+  }
+  return "unknown";
+}
+
+PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOptions options)
+    : scenario_(s), waypoints_(n), options_(std::move(options)) {
+  if (n < 3) throw std::invalid_argument("PathConstraints: a path needs at least 3 waypoints");
+  if (!options_.active_near.empty() && options_.active_near.size() != n) {
+    throw std::invalid_argument("PathConstraints: active_near must have one point per waypoint");
+  }
+  const std::size_t segments = n - 1;
+  for (std::size_t j = 0; j < segments; ++j) {
+    for (std::size_t o = 0; o < s.zones.size(); ++o) {
+      if (!options_.active_near.empty()) {
+        const auto& near = options_.active_near;
+        const double gap =
+            segment_distance_lower_bound(s.zones[o], near[j], near[j + 1]) - s.zones[o].radii.hard;
+        if (gap > options_.threat_activation) continue;
+      }
+      info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
+    }
+  }
+  if (s.terrain) {
+    for (std::size_t j = 0; j < segments; ++j) {
+      info_.push_back({ConstraintKind::terrain_clearance, j, 0, j, 2});
+    }
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    info_.push_back({ConstraintKind::altitude_min, i, 0, i, 1});
+    info_.push_back({ConstraintKind::altitude_max, i, 0, i, 1});
+  }
+  if (options_.maneuver_limits) {
+    for (std::size_t i = 1; i + 1 < n; ++i) info_.push_back({ConstraintKind::max_yaw, i, 0, i - 1, 3});
+    for (std::size_t j = 0; j < segments; ++j) {
+      info_.push_back({ConstraintKind::max_pitch, j, 0, j, 2});
+    }
+  }
+  offsets_.assign(1, 0);
+  for (const auto& c : info_) offsets_.push_back(offsets_.back() + 3 * c.waypoint_count);
+}
+
+void PathConstraints::evaluate(const Waypoints& path, double* values, double* jacobian) const {
+  if (path.size() != waypoints_) {
+    throw std::invalid_argument("PathConstraints::evaluate: wrong number of waypoints");
+  }
+  if (jacobian) std::fill(jacobian, jacobian + jacobian_size(), 0.0);
+  for (std::size_t c = 0; c < info_.size(); ++c) {
+    const ConstraintInfo& k = info_[c];
+    double* g = jacobian ? jacobian + offsets_[c] : nullptr;
+    switch (k.kind) {
+      case ConstraintKind::threat_clearance: values[c] = threat_clearance(k, path, g); break;
+      case ConstraintKind::terrain_clearance: values[c] = terrain_clearance(k, path, g); break;
+      case ConstraintKind::altitude_min:
+      case ConstraintKind::altitude_max: values[c] = altitude_bound(k, path, g); break;
+      case ConstraintKind::max_yaw: values[c] = yaw_limit(k, path, g); break;
+      case ConstraintKind::max_pitch: values[c] = pitch_limit(k, path, g); break;
+    }
+  }
+}
+
+// The distance from the continuous segment to the threat (a lower bound of every check node's l,
+// so g <= 0 implies every node is clear). The closest point's parameter t* moves with the
+// endpoints, but the distance is stationary in t there, so its gradient is (1-t*, t*) times the
+// unit vector from the threat. A cylinder's z limits clip t; at a clipped end this is exact in
+// value and only approximate in gradient.
+double PathConstraints::threat_clearance(const ConstraintInfo& c, const Waypoints& p,
+                                         double* g) const {
+  const ThreatZone& zone = scenario_.zones[c.threat];
+  const double required = zone.radii.hard + options_.margin;
+  const Vec3& a = p[c.index];
+  const Vec3& b = p[c.index + 1];
+  Vec3 d = b - a, w = a - zone.center;
+  double t_lo = 0, t_hi = 1;
+  if (zone.shape == ThreatShape::cylinder) {
+    if (d.z() != 0) {
+      double t1 = (zone.z_min - a.z()) / d.z(), t2 = (zone.z_max - a.z()) / d.z();
+      t_lo = std::max(t_lo, std::min(t1, t2));
+      t_hi = std::min(t_hi, std::max(t1, t2));
+    } else if (a.z() < zone.z_min || a.z() > zone.z_max) {
+      t_hi = -1;
+    }
+    if (t_hi < t_lo) return -required;  // the segment passes above or below the cylinder
+    d.z() = 0;
+    w.z() = 0;
+  }
+  const double dd = d.squaredNorm();
+  const double t = std::clamp(dd > 0 ? -w.dot(d) / dd : 0.0, t_lo, t_hi);
+  const Vec3 q = w + t * d;
+  const double dist = q.norm();
+  if (g && dist > 0) {
+    const Vec3 u = q / dist;  // d(dist)/d(closest point); g = required - dist
+    put(g, 0, -(1 - t) * u);
+    put(g, 1, -t * u);
+  }
+  return required - dist;
+}
+
+// Log-sum-exp over the check nodes of v_k = terrain(x_k, y_k) + R_u + margin - z_k.
+double PathConstraints::terrain_clearance(const ConstraintInfo& c, const Waypoints& p,
+                                          double* g) const {
+  const HeightField& ground = *scenario_.terrain;
+  const SegmentNodes seg(p[c.index], p[c.index + 1], scenario_.evaluation.threat_step);
+  const double offset = scenario_.uav.safe_radius + options_.margin;
+  const double rho = options_.terrain_sharpness;
+  thread_local std::vector<double> v, hx, hy;
+  v.resize(seg.m + 1);
+  hx.resize(seg.m + 1);
+  hy.resize(seg.m + 1);
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k <= seg.m; ++k) {
+    const Vec3 d = seg.node(k);
+    v[k] = ground.height(d.x(), d.y(), hx[k], hy[k]) + offset - d.z();
+    top = std::max(top, v[k]);
+  }
+  double sum = 0;
+  for (std::size_t k = 0; k <= seg.m; ++k) sum += std::exp(rho * (v[k] - top));
+  if (g) {
+    for (std::size_t k = 0; k <= seg.m; ++k) {
+      const double share = std::exp(rho * (v[k] - top)) / sum;
+      const Vec3 dv(hx[k], hy[k], -1.0);
+      const double t = seg.t(k);
+      put(g, 0, share * (1 - t) * dv);
+      put(g, 1, share * t * dv);
+    }
+  }
+  return top + std::log(sum) / rho;
+}
+
+double PathConstraints::altitude_bound(const ConstraintInfo& c, const Waypoints& p,
+                                       double* g) const {
+  const Vec3& q = p[c.index];
+  double hx = 0, hy = 0, alt = q.z();
+  if (scenario_.altitude.reference == AltitudeReference::terrain && scenario_.terrain) {
+    alt -= scenario_.terrain->height(q.x(), q.y(), hx, hy);
+  }
+  const Vec3 dalt(-hx, -hy, 1.0);
+  if (c.kind == ConstraintKind::altitude_min) {
+    put(g, 0, -dalt);
+    return scenario_.altitude.min - alt;
+  }
+  put(g, 0, dalt);
+  return alt - scenario_.altitude.max;
+}
+
+// Yaw as atan2(|cross|, dot) of the horizontal legs; 0 (and no gradient) for a leg under 1e-9 m.
+double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
+  const std::size_t j = c.index;
+  const Vec2 k1(p[j].x() - p[j - 1].x(), p[j].y() - p[j - 1].y());
+  const Vec2 k2(p[j + 1].x() - p[j].x(), p[j + 1].y() - p[j].y());
+  const double limit = scenario_.uav.max_yaw_deg * kDegree;
+  if (k1.norm() < 1e-9 || k2.norm() < 1e-9) return -limit;
+  const double cr = k1.x() * k2.y() - k1.y() * k2.x(), dt = k1.dot(k2);
+  const double phi = std::atan2(std::fabs(cr), dt);
+  if (g) {
+    const double sign = cr > 0 ? 1.0 : (cr < 0 ? -1.0 : 0.0);
+    const double r2 = cr * cr + dt * dt;
+    const double dc = dt * sign / r2, dd = -std::fabs(cr) / r2;
+    const Vec2 g1 = dc * Vec2(k2.y(), -k2.x()) + dd * k2;
+    const Vec2 g2 = dc * Vec2(-k1.y(), k1.x()) + dd * k1;
+    put(g, 0, Vec3(-g1.x(), -g1.y(), 0));
+    put(g, 1, Vec3(g1.x() - g2.x(), g1.y() - g2.y(), 0));
+    put(g, 2, Vec3(g2.x(), g2.y(), 0));
+  }
+  return phi - limit;
+}
+
+double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p,
+                                    double* g) const {
+  const Vec3 d = p[c.index + 1] - p[c.index];
+  const double h = std::hypot(d.x(), d.y());
+  const double theta = std::atan2(std::fabs(d.z()), h);
+  const double r2 = d.z() * d.z() + h * h;
+  if (g && r2 > 0) {
+    const double sign = d.z() > 0 ? 1.0 : (d.z() < 0 ? -1.0 : 0.0);
+    Vec3 dtheta(0, 0, h * sign / r2);
+    if (h > 0) dtheta.head<2>() = (-std::fabs(d.z()) / (r2 * h)) * d.head<2>();
+    put(g, 0, -dtheta);
+    put(g, 1, dtheta);
+  }
+  return theta - scenario_.uav.max_pitch_deg * kDegree;
+}
+
+}  // namespace sprout

@@ -1,0 +1,34 @@
+#pragma once
+// Small scenarios for unit tests, built from JSON so that they pass through the real parser.
+#include <memory>
+
+#include "sprout/scenario_io.hpp"
+
+namespace sprout::test {
+
+// A 200 x 200 x 100 box without terrain; start (-20, 3, 50), target (20, 3, 50); `threats` is the
+// JSON array of threats. Altitude band [0, 100], so only threats can make a path infeasible.
+inline Scenario small_scenario(const nlohmann::json& threats = nlohmann::json::array(),
+                               double threat_step = 1.0) {
+  nlohmann::json doc = {
+      {"bounds", {{"x", {-100, 100}}, {"y", {-100, 100}}, {"z", {0, 100}}}},
+      {"start", {-20, 3, 50}},
+      {"target", {20, 3, 50}},
+      {"altitude", {{"min", 0}, {"max", 100}}},
+      {"evaluation", {{"threat_step", threat_step}}},
+      {"threats", threats},
+  };
+  return parse_scenario(doc, ".");
+}
+
+// One sphere at (0, 0, 50) with hard radius 1 and danger radius 10.
+inline nlohmann::json one_sphere() {
+  return nlohmann::json::array(
+      {{{"center", {0, 0, 50}}, {"radius", 1}, {"hard_radius", 1}, {"danger_radius", 10}}});
+}
+
+inline std::shared_ptr<const Scenario> paper() {
+  return std::make_shared<const Scenario>(resolve_scenario("paper"));
+}
+
+}  // namespace sprout::test
