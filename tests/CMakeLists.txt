@@ -19,3 +19,12 @@ add_dependencies(sprout_tests sprout)
 doctest_discover_tests(sprout_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+
+# Benchmark programs (not run by CTest: speed is measured, not asserted). See docs/benchmarks.md.
+if(SPROUT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(sprout_bench_objective bench/objective_bench.cpp)
+  target_link_libraries(sprout_bench_objective PRIVATE sprout::core benchmark::benchmark
+                        sprout_warnings)
+  target_compile_definitions(sprout_bench_objective PRIVATE SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

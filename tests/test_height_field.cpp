@@ -3,11 +3,14 @@
 
 #include <cmath>
 #include <cstddef>
+#include <algorithm>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
 #include "sprout/height_field.hpp"
+#include "sprout/terrain_sources.hpp"
 
 namespace {
 
@@ -194,4 +197,29 @@ TEST_CASE("height field: constructor rejects bad sizes and cell sizes") {
   const std::size_t huge = (std::size_t{1} << (std::numeric_limits<std::size_t>::digits - 2)) + 1;
   CHECK_THROWS_AS(HeightField(huge, 4, 1.0, 0, 0, four), std::invalid_argument);
   CHECK_NOTHROW(HeightField(2, 2, 1.0, 0, 0, four));
+}
+
+TEST_CASE("height field: max_height_in bounds the interpolant over any rectangle") {
+  sprout::SyntheticTerrainSpec spec;
+  spec.x_max = 400;
+  spec.y_max = 300;
+  spec.cell_size = 3;
+  spec.seed = 11;
+  const sprout::HeightField f = sprout::make_synthetic_terrain(spec);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-20, 420), uy(-20, 320), u01(0, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    double x0 = ux(rng), x1 = ux(rng), y0 = uy(rng), y1 = uy(rng);
+    if (x1 < x0) std::swap(x0, x1);
+    if (y1 < y0) std::swap(y0, y1);
+    const double bound = f.max_height_in(x0, x1, y0, y1);
+    double highest = 0;
+    for (int k = 0; k < 200; ++k) {
+      highest = std::max(highest, f.height(x0 + u01(rng) * (x1 - x0), y0 + u01(rng) * (y1 - y0)));
+    }
+    highest = std::max({highest, f.height(x0, y0), f.height(x1, y1)});
+    CAPTURE(trial);
+    CHECK(bound >= highest);
+    CHECK(bound <= f.max_height());
+  }
 }

@@ -8,8 +8,9 @@ namespace sprout {
 namespace {
 
 // Tables 1 and 2 of the paper, over hills sprout generates itself (the paper's DEM is not
-// published). The hills reach 250 m, below the 300 m start, so that the scenario is feasible but
-// a path that dives toward h_min = 100 m meets the terrain.
+// published). The hills reach 250 m, below the 300 m start, so that the scenario is feasible; seed
+// 17 puts a hill 27 m under the straight start-target line (the closest of seeds 1-25), so that a
+// path that dips or swings around the threats meets the terrain.
 constexpr const char* kPaperScenario = R"json({
   "name": "paper",
   "bounds": {"x": [0, 1045], "y": [0, 879], "z": [0, 400]},
@@ -26,7 +27,7 @@ constexpr const char* kPaperScenario = R"json({
     {"center": [560, 290, 300], "radius": 30},
     {"center": [300, 300, 300], "radius": 30}
   ],
-  "terrain": {"type": "synthetic", "seed": 2024, "cell_size": 5, "hills": 14, "max_height": 250}
+  "terrain": {"type": "synthetic", "seed": 17, "cell_size": 5, "hills": 14, "max_height": 250}
 })json";
 
 }  // namespace

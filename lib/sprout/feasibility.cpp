@@ -96,25 +96,75 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
   return min_clearance;
 }
 
+// Scans one segment's check nodes against the terrain; returns the lowest height above ground.
+double scan_terrain(const Scenario& s, const Waypoints& path, std::size_t j,
+                    std::vector<Violation>* out) {
+  const HeightField& ground = *s.terrain;
+  const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+  double lowest = kInf;
+  for (std::size_t k = 0; k <= seg.m; ++k) {
+    const Vec3 d = seg.node(k);
+    const double clearance = d.z() - ground.height(d.x(), d.y());
+    lowest = std::min(lowest, clearance);
+    if (out && clearance < s.uav.safe_radius) {
+      note(*out, ViolationKind::terrain_collision, std::nullopt, j, d, s.uav.safe_radius - clearance);
+    }
+  }
+  return lowest;
+}
+
 // Terrain collisions ([decision] a node below terrain + R_u) and the minimum height above ground.
+// Exact, but most segments fly far above the ground: each gets a lower bound of its clearance
+// from the terrain's block maxima; those that may collide are scanned in path order (so the
+// first offender is the first along the path), the rest lowest bound first until no remaining
+// bound can lower the minimum.
 double check_terrain(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
   if (!s.terrain) return std::numeric_limits<double>::quiet_NaN();
   const HeightField& ground = *s.terrain;
-  const double r_u = s.uav.safe_radius;
+  thread_local std::vector<std::pair<double, std::size_t>> deferred;
+  deferred.clear();
   double min_clearance = kInf;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
-    const double bound = std::min(path[j].z(), path[j + 1].z()) - ground.max_height();
-    if (bound >= r_u && bound >= min_clearance) continue;
-    const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
-    for (std::size_t k = 0; k <= seg.m; ++k) {
-      const Vec3 d = seg.node(k);
-      const double clearance = d.z() - ground.height(d.x(), d.y());
-      min_clearance = std::min(min_clearance, clearance);
-      if (clearance < r_u)
-        note(out, ViolationKind::terrain_collision, std::nullopt, j, d, r_u - clearance);
+    const Vec3 &a = path[j], &b = path[j + 1];
+    const double top = ground.max_height_in(std::min(a.x(), b.x()), std::max(a.x(), b.x()),
+                                            std::min(a.y(), b.y()), std::max(a.y(), b.y()));
+    const double bound = std::min(a.z(), b.z()) - top;
+    if (bound < s.uav.safe_radius) {
+      min_clearance = std::min(min_clearance, scan_terrain(s, path, j, &out));
+    } else {
+      deferred.emplace_back(bound, j);
     }
   }
+  std::sort(deferred.begin(), deferred.end());
+  for (const auto& [bound, j] : deferred) {
+    if (bound >= min_clearance) break;
+    min_clearance = std::min(min_clearance, scan_terrain(s, path, j, nullptr));
+  }
   return min_clearance;
+}
+
+// The largest yaw (smallest cosine between horizontal legs) and pitch (steepest |dz| / h) of the
+// path, each found by comparison first so that only one arccos and one arctan are taken.
+void max_angles(const Waypoints& path, double& yaw, double& pitch) {
+  double min_cos = 1.0;
+  for (std::size_t j = 1; j + 1 < path.size(); ++j) {
+    const Vec2 k1(path[j].x() - path[j - 1].x(), path[j].y() - path[j - 1].y());
+    const Vec2 k2(path[j + 1].x() - path[j].x(), path[j + 1].y() - path[j].y());
+    const double n1 = k1.norm(), n2 = k2.norm();
+    if (n1 < 1e-9 || n2 < 1e-9) continue;  // no heading: yaw 0 (cost-model §4)
+    min_cos = std::min(min_cos, std::clamp(k1.dot(k2) / (n1 * n2), -1.0, 1.0));
+  }
+  yaw = std::acos(min_cos);
+  double best_rise = 0, best_run = 1;  // the steepest leg so far as rise / run
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    const Vec3 d = path[j + 1] - path[j];
+    const double rise = std::fabs(d.z()), run = std::hypot(d.x(), d.y());
+    if (rise * best_run > best_rise * run) {
+      best_rise = rise;
+      best_run = run;
+    }
+  }
+  pitch = std::atan2(best_rise, best_run);
 }
 
 }  // namespace
@@ -143,10 +193,7 @@ SafetyReport assess_safety(const Scenario& s, const Waypoints& path) {
 
   constexpr double kToDeg = 180.0 / std::numbers::pi;
   double max_yaw = 0, max_pitch = 0;
-  for (std::size_t j = 1; j + 1 < path.size(); ++j) max_yaw = std::max(max_yaw, yaw_angle(path, j));
-  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
-    max_pitch = std::max(max_pitch, pitch_angle(path, j));
-  }
+  max_angles(path, max_yaw, max_pitch);
   r.max_yaw_deg = max_yaw * kToDeg;
   r.max_pitch_deg = max_pitch * kToDeg;
   constexpr double kTolerance = 1e-9;  // degrees; a path exactly at its limit is within it

@@ -96,8 +96,12 @@ double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* 
         segment.add(k, hard - l, ddepth, grad != nullptr);
       }
     }
+    const Vec3 &a = path[j], &b = path[j + 1];
     const bool may_touch_ground =
-        s.terrain && std::min(path[j].z(), path[j + 1].z()) - s.terrain->max_height() < r_u;
+        s.terrain && std::min(a.z(), b.z()) - s.terrain->max_height_in(
+                                                   std::min(a.x(), b.x()), std::max(a.x(), b.x()),
+                                                   std::min(a.y(), b.y()), std::max(a.y(), b.y())) <
+                         r_u;
     if (may_touch_ground) {
       for (std::size_t k = 0; k <= seg.m; ++k) {
         const Vec3 d = seg.node(k);

@@ -82,6 +82,37 @@ HeightField::HeightField(std::size_t rows, std::size_t cols, double cell_size, d
   const auto [lowest, highest] = std::minmax_element(heights_.begin(), heights_.end());
   min_h_ = *lowest;
   max_h_ = *highest;
+  block_rows_ = (rows_ - 2) / kBlock + 1;  // cells are 0..rows-2
+  block_cols_ = (cols_ - 2) / kBlock + 1;
+  block_max_.assign(block_rows_ * block_cols_, 0.0f);
+  for (std::size_t r = 0; r < rows_; ++r) {
+    for (std::size_t c = 0; c < cols_; ++c) {
+      // A node on a block edge belongs to the cells on both sides of it.
+      const std::size_t br_lo = r == 0 ? 0 : std::min((r - 1) / kBlock, block_rows_ - 1);
+      const std::size_t br_hi = std::min(r / kBlock, block_rows_ - 1);
+      const std::size_t bc_lo = c == 0 ? 0 : std::min((c - 1) / kBlock, block_cols_ - 1);
+      const std::size_t bc_hi = std::min(c / kBlock, block_cols_ - 1);
+      const float h = heights_[r * cols_ + c];
+      for (std::size_t br = br_lo; br <= br_hi; ++br) {
+        for (std::size_t bc = bc_lo; bc <= bc_hi; ++bc) {
+          float& m = block_max_[br * block_cols_ + bc];
+          m = std::max(m, h);
+        }
+      }
+    }
+  }
+}
+
+double HeightField::max_height_in(double x_lo, double x_hi, double y_lo, double y_hi) const {
+  const std::size_t c0 = locate(x_lo, x0_, cell_, cols_).cell / kBlock;
+  const std::size_t c1 = locate(x_hi, x0_, cell_, cols_).cell / kBlock;
+  const std::size_t r0 = locate(y_lo, y0_, cell_, rows_).cell / kBlock;
+  const std::size_t r1 = locate(y_hi, y0_, cell_, rows_).cell / kBlock;
+  float m = 0.0f;
+  for (std::size_t br = r0; br <= r1; ++br) {
+    for (std::size_t bc = c0; bc <= c1; ++bc) m = std::max(m, block_max_[br * block_cols_ + bc]);
+  }
+  return m;
 }
 
 double HeightField::height(double x, double y) const {

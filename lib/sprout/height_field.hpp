@@ -29,6 +29,10 @@ class HeightField {
   double max_y() const { return y0_ + cell_ * static_cast<double>(rows_ - 1); }
   double min_height() const { return min_h_; }
   double max_height() const { return max_h_; }
+  // An upper bound of the terrain over the rectangle [x_lo, x_hi] x [y_lo, y_hi]: the highest node
+  // of the blocks of cells it touches (a bilinear cell never rises above its corners). Cheap:
+  // lets a path evaluation skip segments that fly far above the ground.
+  double max_height_in(double x_lo, double x_hi, double y_lo, double y_hi) const;
   // Height of grid node (r, c) as stored.
   double at(std::size_t r, std::size_t c) const { return heights_[r * cols_ + c]; }
 
@@ -37,6 +41,10 @@ class HeightField {
   double cell_, x0_, y0_;
   std::vector<float> heights_;
   double min_h_ = 0, max_h_ = 0;
+  // Highest node of each block of kBlock x kBlock cells (nodes on the block's edges included).
+  static constexpr std::size_t kBlock = 8;
+  std::size_t block_rows_ = 0, block_cols_ = 0;
+  std::vector<float> block_max_;
 };
 
 }  // namespace sprout
