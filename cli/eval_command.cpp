@@ -40,7 +40,8 @@ int run_eval(const EvalOptions& o) {
 
 Command add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
-  auto* command = app.add_subcommand("eval", "Evaluate a path: exact Z, Z1..Z4, feasibility, safety");
+  auto* command =
+      app.add_subcommand("eval", "Evaluate a path: exact Z, Z1..Z4, feasibility, safety");
   add_scenario_argument(*command, options->scenario);
   command->add_option("--path", options->path_file,
                       "Path file: CSV x,y,z (header optional) or a result JSON with \"path\"");

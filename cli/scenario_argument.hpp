@@ -7,8 +7,7 @@
 namespace sprout::cli {
 
 inline CLI::Option* add_scenario_argument(CLI::App& command, std::string& value) {
-  return command
-      .add_option("scenario", value, "Scenario JSON file, or a built-in name (paper)")
+  return command.add_option("scenario", value, "Scenario JSON file, or a built-in name (paper)")
       ->default_val("paper");
 }
 

@@ -19,15 +19,15 @@ void print_summary(const Scenario& s) {
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "scenario '" << s.name << "' is valid\n";
   std::cout << "  bounds   x [" << s.bounds.min.x() << ", " << s.bounds.max.x() << "]  y ["
-            << s.bounds.min.y() << ", " << s.bounds.max.y() << "]  z [" << s.bounds.min.z()
-            << ", " << s.bounds.max.z() << "]\n";
+            << s.bounds.min.y() << ", " << s.bounds.max.y() << "]  z [" << s.bounds.min.z() << ", "
+            << s.bounds.max.z() << "]\n";
   std::cout << "  start    (" << s.start.x() << ", " << s.start.y() << ", " << s.start.z()
             << ")  target (" << s.target.x() << ", " << s.target.y() << ", " << s.target.z()
             << ")\n";
   if (s.terrain) {
-    std::cout << "  terrain  " << s.terrain->cols() << " x " << s.terrain->rows()
-              << " nodes, cell " << s.terrain->cell_size() << " m, heights "
-              << s.terrain->min_height() << " .. " << s.terrain->max_height() << " m\n";
+    std::cout << "  terrain  " << s.terrain->cols() << " x " << s.terrain->rows() << " nodes, cell "
+              << s.terrain->cell_size() << " m, heights " << s.terrain->min_height() << " .. "
+              << s.terrain->max_height() << " m\n";
   } else {
     std::cout << "  terrain  none\n";
   }
@@ -66,7 +66,8 @@ nlohmann::json summary_json(const Scenario& s) {
 
 Command add_validate_command(CLI::App& app) {
   auto options = std::make_shared<ValidateOptions>();
-  auto* command = app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
+  auto* command =
+      app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
   add_scenario_argument(*command, options->scenario);
   command->add_flag("--json", options->json, "Print the summary as JSON");
   return {command, [options] {

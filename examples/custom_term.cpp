@@ -43,8 +43,8 @@ class ClimbEnergy final : public sprout::CostTerm {
 int main() {
   auto scenario = std::make_shared<const sprout::Scenario>(sprout::resolve_scenario("paper"));
   // A detour north of the threats, as a clamped cubic B-spline through 5 control points.
-  const sprout::Waypoints controls = {scenario->start, {150, 450, 320}, {450, 700, 330},
-                                      {700, 800, 280}, scenario->target};
+  const sprout::Waypoints controls = {
+      scenario->start, {150, 450, 320}, {450, 700, 330}, {700, 800, 280}, scenario->target};
   const sprout::Waypoints path =
       sprout::BSplineBasis(controls.size(), 3, scenario->evaluation.samples).evaluate(controls);
 
@@ -63,7 +63,7 @@ int main() {
 
   objective.add_term(climb, 10.0);  // 10 cost units per kJ
   const sprout::Evaluation e = objective.evaluate(path);
-  std::cout << "with climb_energy: Z = " << e.total << "  (climb_energy = "
-            << e.term("climb_energy") << " kJ)\n";
+  std::cout << "with climb_energy: Z = " << e.total
+            << "  (climb_energy = " << e.term("climb_energy") << " kJ)\n";
   return 0;
 }

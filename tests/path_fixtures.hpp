@@ -10,8 +10,8 @@ namespace sprout::test {
 // Control points of a route that passes through the danger zones of threats 0 and 1 of `paper`
 // without touching their hard radii, jittered by up to `jitter` metres (fixed seed).
 inline Waypoints paper_route_controls(const Scenario& s, double jitter, unsigned seed) {
-  Waypoints c = {s.start,          {220, 330, 290}, {330, 480, 275}, {470, 520, 265},
-                 {620, 600, 260},  {760, 700, 255}, s.target};
+  Waypoints c = {s.start,         {220, 330, 290}, {330, 480, 275}, {470, 520, 265},
+                 {620, 600, 260}, {760, 700, 255}, s.target};
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-jitter, jitter);
   for (std::size_t i = 1; i + 1 < c.size(); ++i) c[i] += Vec3(u(rng), u(rng), u(rng));

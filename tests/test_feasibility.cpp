@@ -72,12 +72,12 @@ TEST_CASE("feasibility: a check node within a threat's hard radius (eq. 7)") {
 }
 
 TEST_CASE("feasibility: a check node below terrain plus the safe radius") {
-  nlohmann::json doc = {{"bounds", {{"x", {0, 200}}, {"y", {0, 200}}, {"z", {0, 400}}}},
-                        {"start", {10, 10, 390}},
-                        {"target", {190, 190, 390}},
-                        {"altitude", {{"min", 0}, {"max", 400}}},
-                        {"terrain", {{"type", "synthetic"}, {"seed", 3}, {"cell_size", 5},
-                                     {"max_height", 300}}}};
+  nlohmann::json doc = {
+      {"bounds", {{"x", {0, 200}}, {"y", {0, 200}}, {"z", {0, 400}}}},
+      {"start", {10, 10, 390}},
+      {"target", {190, 190, 390}},
+      {"altitude", {{"min", 0}, {"max", 400}}},
+      {"terrain", {{"type", "synthetic"}, {"seed", 3}, {"cell_size", 5}, {"max_height", 300}}}};
   const Scenario s = parse_scenario(doc, ".");
   // Find the highest terrain node and dive to 1 m above it.
   Vec3 peak(0, 0, -1);

@@ -35,8 +35,8 @@ Waypoints with_interior(Waypoints path, const double* x) {
 
 // A path into trouble: through threat 3's hard radius, down into the terrain and below h_min.
 Waypoints troubled_path(const Scenario& s) {
-  Waypoints c = {s.start, {300, 290, 295}, {420, 300, 120}, {600, 520, 60}, {760, 700, 255},
-                 s.target};
+  Waypoints c = {s.start,        {300, 290, 295}, {420, 300, 120},
+                 {600, 520, 60}, {760, 700, 255}, s.target};
   return BSplineBasis(c.size(), 3, s.evaluation.samples).evaluate(c);
 }
 
@@ -51,7 +51,8 @@ TEST_CASE("gradient: each standard term's surrogate matches finite differences")
     const AltitudeTerm altitude(options);
     const ThreatTerm threat(options);
     const ManeuverTerm maneuver(options);
-    for (const CostTerm* term : std::vector<const CostTerm*>{&length, &altitude, &threat, &maneuver}) {
+    for (const CostTerm* term :
+         std::vector<const CostTerm*>{&length, &altitude, &threat, &maneuver}) {
       CAPTURE(term->name());
       CAPTURE(seed);
       const GradientCheck r = check_term_gradient(*term, *s, path, kStep);
@@ -61,9 +62,11 @@ TEST_CASE("gradient: each standard term's surrogate matches finite differences")
 }
 
 TEST_CASE("gradient: the threat surrogate is checked on cylinders too") {
-  nlohmann::json threats = nlohmann::json::array(
-      {{{"shape", "cylinder"}, {"center", {0, 0}}, {"radius", 1}, {"hard_radius", 1},
-        {"danger_radius", 10}}});
+  nlohmann::json threats = nlohmann::json::array({{{"shape", "cylinder"},
+                                                   {"center", {0, 0}},
+                                                   {"radius", 1},
+                                                   {"hard_radius", 1},
+                                                   {"danger_radius", 10}}});
   const Scenario s = test::small_scenario(threats);
   const Waypoints path = {{-20, 3, 50}, {-6, 4.5, 52}, {3, 6, 47}, {11, 2, 49}, {20, 3, 50}};
   CHECK(check_term_gradient(ThreatTerm(), s, path, kStep).relative_error <= kTolerance);
@@ -94,8 +97,8 @@ TEST_CASE("gradient: the flat objective's chain rule through the B-spline") {
     Waypoints controls = test::paper_route_controls(*s, 10.0, 4);
     if (troubled) controls[3] = Vec3(420, 300, 120);
     const std::vector<double> x = flat.to_vector(controls);
-    const GradientCheck r = check_gradient(
-        [&](const double* v, double* g) { return flat(v, g); }, x, kStep);
+    const GradientCheck r =
+        check_gradient([&](const double* v, double* g) { return flat(v, g); }, x, kStep);
     CHECK(r.relative_error <= kTolerance);
   }
 }

@@ -1,9 +1,9 @@
 // HeightField: bilinear reading, clamping at the edge, gradients, cleaning (cost-model §5).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <algorithm>
 #include <limits>
 #include <random>
 #include <stdexcept>

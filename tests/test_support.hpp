@@ -45,11 +45,11 @@ inline std::filesystem::path shared_dem() {
   return std::filesystem::exists(p) ? p : std::filesystem::path{};
 }
 
-#define SPROUT_SKIP_WITHOUT_SHARED_DEM(var)                                                   \
-  const auto var = ::sprout::test::shared_dem();                                              \
-  if (var.empty()) {                                                                          \
-    MESSAGE("SKIPPED: ../shared/data/ChrismasTerrain.tif is not beside this checkout");       \
-    return;                                                                                   \
+#define SPROUT_SKIP_WITHOUT_SHARED_DEM(var)                                             \
+  const auto var = ::sprout::test::shared_dem();                                        \
+  if (var.empty()) {                                                                    \
+    MESSAGE("SKIPPED: ../shared/data/ChrismasTerrain.tif is not beside this checkout"); \
+    return;                                                                             \
   }
 
 }  // namespace sprout::test

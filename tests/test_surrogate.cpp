@@ -40,12 +40,15 @@ TEST_CASE("surrogate: Z1 is exact, Z2 and Z4 within their smoothing widths") {
   CHECK(LengthTerm().surrogate(*s, path, nullptr) == doctest::Approx(LengthTerm().value(*s, path)));
   // Each |dz| loses at most abs_smoothing, each angle at most angle_smoothing.
   const double segments = static_cast<double>(path.size() - 1);
-  const double z2 = AltitudeTerm().value(*s, path), z2s = AltitudeTerm(o).surrogate(*s, path, nullptr);
+  const double z2 = AltitudeTerm().value(*s, path),
+               z2s = AltitudeTerm(o).surrogate(*s, path, nullptr);
   CHECK(z2 - z2s >= 0);
   CHECK(z2 - z2s <= s->altitude.cost_per_meter * o.abs_smoothing * segments);
-  const double z4 = ManeuverTerm().value(*s, path), z4s = ManeuverTerm(o).surrogate(*s, path, nullptr);
-  const double per_angle = std::max(s->maneuver.yaw_coeff, s->maneuver.pitch_coeff) /
-                           (std::min(s->uav.max_yaw_deg, s->uav.max_pitch_deg) * std::numbers::pi / 180.0);
+  const double z4 = ManeuverTerm().value(*s, path),
+               z4s = ManeuverTerm(o).surrogate(*s, path, nullptr);
+  const double per_angle =
+      std::max(s->maneuver.yaw_coeff, s->maneuver.pitch_coeff) /
+      (std::min(s->uav.max_yaw_deg, s->uav.max_pitch_deg) * std::numbers::pi / 180.0);
   CHECK(std::fabs(z4 - z4s) <= per_angle * o.angle_smoothing * 2 * segments);
 }
 

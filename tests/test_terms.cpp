@@ -106,7 +106,8 @@ TEST_CASE("terms: Z is the weighted sum, and weights are the scenario's") {
   const Waypoints path = {{-20, 3, 50}, {-5, 20, 60}, {20, 3, 50}};
   const Evaluation e = objective.evaluate(path);
   REQUIRE(e.feasible);
-  const double expected = 2.0 * LengthTerm().value(*s, path) + 3.0 * AltitudeTerm().value(*s, path) +
+  const double expected = 2.0 * LengthTerm().value(*s, path) +
+                          3.0 * AltitudeTerm().value(*s, path) +
                           0.5 * ThreatTerm().value(*s, path) + 7.0 * ManeuverTerm().value(*s, path);
   CHECK(e.total == doctest::Approx(expected));
   CHECK(objective.total(path) == doctest::Approx(expected));

@@ -11,10 +11,10 @@
 namespace sprout {
 
 struct SegmentNodes {
-  Vec3 a, delta;    // first node and B - A
-  double length;    // s_j
-  std::size_t m;    // number of steps; nodes are k = 0..m
-  double spacing;   // h_j = s_j / m
+  Vec3 a, delta;   // first node and B - A
+  double length;   // s_j
+  std::size_t m;   // number of steps; nodes are k = 0..m
+  double spacing;  // h_j = s_j / m
 
   SegmentNodes(const Vec3& from, const Vec3& to, double step)
       : a(from), delta(to - from), length(delta.norm()) {

@@ -25,10 +25,10 @@ class CostTerm {
 // from infeasibility. The defaults keep the surrogate within 1 % of Z on feasible paths
 // (docs/cost-model.md).
 struct SurrogateOptions {
-  double abs_smoothing = 0.01;     // m: |dz| becomes sqrt(dz^2 + e^2) - e in Z2 and pitch
-  double angle_smoothing = 0.01;   // rad: an angle a becomes sqrt(a^2 + e^2) - e in Z4
-  double threat_smoothing = 1.0;   // m: width of the soft edge of each danger zone in Z3
-  double penalty_weight = 1.0e3;   // per m^2 of squared violation, integrated along the path
+  double abs_smoothing = 0.01;    // m: |dz| becomes sqrt(dz^2 + e^2) - e in Z2 and pitch
+  double angle_smoothing = 0.01;  // rad: an angle a becomes sqrt(a^2 + e^2) - e in Z4
+  double threat_smoothing = 1.0;  // m: width of the soft edge of each danger zone in Z3
+  double penalty_weight = 1.0e3;  // per m^2 of squared violation, integrated along the path
 };
 
 }  // namespace sprout

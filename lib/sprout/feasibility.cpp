@@ -107,7 +107,8 @@ double scan_terrain(const Scenario& s, const Waypoints& path, std::size_t j,
     const double clearance = d.z() - ground.height(d.x(), d.y());
     lowest = std::min(lowest, clearance);
     if (out && clearance < s.uav.safe_radius) {
-      note(*out, ViolationKind::terrain_collision, std::nullopt, j, d, s.uav.safe_radius - clearance);
+      note(*out, ViolationKind::terrain_collision, std::nullopt, j, d,
+           s.uav.safe_radius - clearance);
     }
   }
   return lowest;

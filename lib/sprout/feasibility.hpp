@@ -16,11 +16,11 @@ const char* to_string(ViolationKind kind);
 // and the first of them.
 struct Violation {
   ViolationKind kind;
-  std::optional<std::size_t> threat;  // threat_collision only
-  std::size_t count = 0;              // waypoints (bounds, altitude) or check nodes (collisions)
+  std::optional<std::size_t> threat;    // threat_collision only
+  std::size_t count = 0;                // waypoints (bounds, altitude) or check nodes (collisions)
   std::size_t segment_or_waypoint = 0;  // of the first offender: waypoint index, or segment index
-  Vec3 where = Vec3::Zero();          // the first offending point
-  double worst = 0;                   // deepest violation, m
+  Vec3 where = Vec3::Zero();            // the first offending point
+  double worst = 0;                     // deepest violation, m
   std::string message;
 };
 

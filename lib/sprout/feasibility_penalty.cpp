@@ -99,8 +99,8 @@ double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* 
     const Vec3 &a = path[j], &b = path[j + 1];
     const bool may_touch_ground =
         s.terrain && std::min(a.z(), b.z()) - s.terrain->max_height_in(
-                                                   std::min(a.x(), b.x()), std::max(a.x(), b.x()),
-                                                   std::min(a.y(), b.y()), std::max(a.y(), b.y())) <
+                                                  std::min(a.x(), b.x()), std::max(a.x(), b.x()),
+                                                  std::min(a.y(), b.y()), std::max(a.y(), b.y())) <
                          r_u;
     if (may_touch_ground) {
       for (std::size_t k = 0; k <= seg.m; ++k) {

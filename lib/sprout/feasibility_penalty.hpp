@@ -9,7 +9,8 @@ namespace sprout {
 
 // Sum over check nodes of w_k [max(0, R_hard - l_k)^2 + max(0, terrain + R_u - z_k)^2] plus, over
 // waypoints, the squared excursion outside the bounds box and the altitude band. Adds its gradient
-// into grad when not null. Unweighted: the objective multiplies by SurrogateOptions::penalty_weight.
+// into grad when not null. Unweighted: the objective multiplies by
+// SurrogateOptions::penalty_weight.
 double feasibility_penalty(const Scenario& scenario, const Waypoints& path, Waypoints* grad);
 
 }  // namespace sprout

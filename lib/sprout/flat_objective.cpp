@@ -15,8 +15,8 @@ BSplineBasis make_basis(const Objective& objective, std::size_t control_points, 
 
 }  // namespace
 
-FlatObjective::FlatObjective(std::shared_ptr<const Objective> objective,
-                             std::size_t control_points, int degree)
+FlatObjective::FlatObjective(std::shared_ptr<const Objective> objective, std::size_t control_points,
+                             int degree)
     : objective_(std::move(objective)), basis_(make_basis(*objective_, control_points, degree)) {}
 
 Waypoints FlatObjective::control_points(const double* x) const {
@@ -24,7 +24,8 @@ Waypoints FlatObjective::control_points(const double* x) const {
   Waypoints c(m);
   c.front() = objective_->scenario().start;
   c.back() = objective_->scenario().target;
-  for (std::size_t i = 1; i + 1 < m; ++i) c[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
+  for (std::size_t i = 1; i + 1 < m; ++i)
+    c[i] = Vec3(x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]);
   return c;
 }
 
@@ -39,7 +40,9 @@ std::vector<double> FlatObjective::to_vector(const Waypoints& control) const {
   return x;
 }
 
-Waypoints FlatObjective::path(const double* x) const { return basis_.evaluate(control_points(x)); }
+Waypoints FlatObjective::path(const double* x) const {
+  return basis_.evaluate(control_points(x));
+}
 
 void FlatObjective::to_x_gradient(const Waypoints& path_gradient, double* grad) const {
   Waypoints dc(basis_.control_points(), Vec3::Zero());
@@ -58,7 +61,9 @@ double FlatObjective::operator()(const double* x, double* grad) const {
   return z;
 }
 
-Evaluation FlatObjective::evaluate(const double* x) const { return objective_->evaluate(path(x)); }
+Evaluation FlatObjective::evaluate(const double* x) const {
+  return objective_->evaluate(path(x));
+}
 
 std::vector<double> FlatObjective::lower_bounds() const {
   std::vector<double> lo(dimension());
@@ -74,8 +79,8 @@ std::vector<double> FlatObjective::upper_bounds() const {
   return hi;
 }
 
-void FlatObjective::constraints(const PathConstraints& constraints, const double* x,
-                                double* values, double* jacobian) const {
+void FlatObjective::constraints(const PathConstraints& constraints, const double* x, double* values,
+                                double* jacobian) const {
   const Waypoints w = path(x);
   if (!jacobian) {
     constraints.evaluate(w, values, nullptr);

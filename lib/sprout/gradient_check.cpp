@@ -46,7 +46,8 @@ GradientCheck check_term_gradient(const CostTerm& term, const Scenario& scenario
   }
   auto f = [&](const double* v, double* grad) {
     Waypoints p = path;
-    for (std::size_t i = 0; i < interior; ++i) p[i + 1] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    for (std::size_t i = 0; i < interior; ++i)
+      p[i + 1] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
     if (!grad) return term.surrogate(scenario, p, nullptr);
     Waypoints g(p.size(), Vec3::Zero());
     const double value = term.surrogate(scenario, p, &g);

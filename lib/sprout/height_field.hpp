@@ -6,7 +6,8 @@
 namespace sprout {
 
 // Heights H[r][c] on a regular grid; node (r, c) stands at (origin_x + c*cell, origin_y + r*cell).
-// Row 0 is the row of smallest y. Heights are stored already cleaned: below 0 and no-data read as 0.
+// Row 0 is the row of smallest y. Heights are stored already cleaned: below 0 and no-data read as
+// 0.
 class HeightField {
  public:
   // heights: row-major, rows*cols values, row 0 first. Throws std::invalid_argument on bad sizes,

@@ -19,9 +19,9 @@ struct TermValue {
 // The exact evaluation of one path (cost-model §6).
 struct Evaluation {
   bool feasible = false;
-  double total = 0;               // Z; +inf when infeasible
-  std::vector<TermValue> terms;   // every term, in the objective's order
-  SafetyReport safety;            // violations, clearances, angles
+  double total = 0;                            // Z; +inf when infeasible
+  std::vector<TermValue> terms;                // every term, in the objective's order
+  SafetyReport safety;                         // violations, clearances, angles
   double term(const std::string& name) const;  // unweighted value; throws when unknown
 };
 
@@ -40,7 +40,8 @@ class Objective {
   const SurrogateOptions& surrogate_options() const { return options_; }
   const std::vector<WeightedTerm>& terms() const { return terms_; }
 
-  // A term of the user's own. Throws InputError on a duplicate name or a negative/non-finite weight.
+  // A term of the user's own. Throws InputError on a duplicate name or a negative/non-finite
+  // weight.
   void add_term(std::shared_ptr<const CostTerm> term, double weight);
   // Throws InputError naming the term when there is none of that name, or the weight is bad.
   void set_weight(const std::string& name, double weight);

@@ -24,12 +24,18 @@ void put(double* g, std::size_t slot, const Vec3& v) {
 
 const char* to_string(ConstraintKind kind) {
   switch (kind) {
-    case ConstraintKind::threat_clearance: return "threat_clearance";
-    case ConstraintKind::terrain_clearance: return "terrain_clearance";
-    case ConstraintKind::altitude_min: return "altitude_min";
-    case ConstraintKind::altitude_max: return "altitude_max";
-    case ConstraintKind::max_yaw: return "max_yaw";
-    case ConstraintKind::max_pitch: return "max_pitch";
+    case ConstraintKind::threat_clearance:
+      return "threat_clearance";
+    case ConstraintKind::terrain_clearance:
+      return "terrain_clearance";
+    case ConstraintKind::altitude_min:
+      return "altitude_min";
+    case ConstraintKind::altitude_max:
+      return "altitude_max";
+    case ConstraintKind::max_yaw:
+      return "max_yaw";
+    case ConstraintKind::max_pitch:
+      return "max_pitch";
   }
   return "unknown";
 }
@@ -62,7 +68,8 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
     info_.push_back({ConstraintKind::altitude_max, i, 0, i, 1});
   }
   if (options_.maneuver_limits) {
-    for (std::size_t i = 1; i + 1 < n; ++i) info_.push_back({ConstraintKind::max_yaw, i, 0, i - 1, 3});
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      info_.push_back({ConstraintKind::max_yaw, i, 0, i - 1, 3});
     for (std::size_t j = 0; j < segments; ++j) {
       info_.push_back({ConstraintKind::max_pitch, j, 0, j, 2});
     }
@@ -80,12 +87,22 @@ void PathConstraints::evaluate(const Waypoints& path, double* values, double* ja
     const ConstraintInfo& k = info_[c];
     double* g = jacobian ? jacobian + offsets_[c] : nullptr;
     switch (k.kind) {
-      case ConstraintKind::threat_clearance: values[c] = threat_clearance(k, path, g); break;
-      case ConstraintKind::terrain_clearance: values[c] = terrain_clearance(k, path, g); break;
+      case ConstraintKind::threat_clearance:
+        values[c] = threat_clearance(k, path, g);
+        break;
+      case ConstraintKind::terrain_clearance:
+        values[c] = terrain_clearance(k, path, g);
+        break;
       case ConstraintKind::altitude_min:
-      case ConstraintKind::altitude_max: values[c] = altitude_bound(k, path, g); break;
-      case ConstraintKind::max_yaw: values[c] = yaw_limit(k, path, g); break;
-      case ConstraintKind::max_pitch: values[c] = pitch_limit(k, path, g); break;
+      case ConstraintKind::altitude_max:
+        values[c] = altitude_bound(k, path, g);
+        break;
+      case ConstraintKind::max_yaw:
+        values[c] = yaw_limit(k, path, g);
+        break;
+      case ConstraintKind::max_pitch:
+        values[c] = pitch_limit(k, path, g);
+        break;
     }
   }
 }
@@ -196,8 +213,7 @@ double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, d
   return phi - limit;
 }
 
-double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p,
-                                    double* g) const {
+double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
   const Vec3 d = p[c.index + 1] - p[c.index];
   const double h = std::hypot(d.x(), d.y());
   const double theta = std::atan2(std::fabs(d.z()), h);

@@ -31,9 +31,9 @@ struct UavSpec {
 enum class AltitudeReference { absolute, terrain };
 
 struct AltitudeSpec {
-  double min = 100;            // h_min, m
-  double max = 400;            // h_max, m
-  double cost_per_meter = 0.5; // h_k
+  double min = 100;             // h_min, m
+  double max = 400;             // h_max, m
+  double cost_per_meter = 0.5;  // h_k
   AltitudeReference reference = AltitudeReference::absolute;
 };
 

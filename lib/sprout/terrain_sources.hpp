@@ -12,9 +12,9 @@ namespace sprout {
 // platform (no std:: distributions, whose output differs between standard libraries).
 struct SyntheticTerrainSpec {
   double x_min = 0, x_max = 1045, y_min = 0, y_max = 879;
-  double cell_size = 5.0;      // grid spacing, m
-  int hills = 14;              // number of Gaussian hills
-  double max_height = 250.0;   // the highest grid node is scaled to exactly this, m
+  double cell_size = 5.0;     // grid spacing, m
+  int hills = 14;             // number of Gaussian hills
+  double max_height = 250.0;  // the highest grid node is scaled to exactly this, m
   std::uint64_t seed = 1;
 };
 HeightField make_synthetic_terrain(const SyntheticTerrainSpec& spec);

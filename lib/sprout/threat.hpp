@@ -14,12 +14,12 @@ enum class ThreatShape { sphere, cylinder };
 // A threat as the user writes it.
 struct Threat {
   ThreatShape shape = ThreatShape::sphere;
-  Vec3 center = Vec3::Zero();  // a cylinder uses x and y only
-  double radius = 0;           // obstacle radius R_o
+  Vec3 center = Vec3::Zero();                               // a cylinder uses x and y only
+  double radius = 0;                                        // obstacle radius R_o
   double z_min = -std::numeric_limits<double>::infinity();  // cylinder only
   double z_max = std::numeric_limits<double>::infinity();   // cylinder only
-  std::optional<double> hard_radius;    // overrides the derived R_hard
-  std::optional<double> danger_radius;  // overrides the derived L
+  std::optional<double> hard_radius;                        // overrides the derived R_hard
+  std::optional<double> danger_radius;                      // overrides the derived L
 };
 
 // Radii derived from a threat and the UAV (cost-model §2).

@@ -17,8 +17,8 @@ using namespace sprout;
 
 // A feasible route around the paper's threats, sampled at evaluation.samples waypoints.
 Waypoints route_controls(const Scenario& s) {
-  return {s.start, {220, 330, 290}, {330, 480, 275}, {470, 520, 265}, {620, 600, 260},
-          {760, 700, 255}, s.target};
+  return {s.start,         {220, 330, 290}, {330, 480, 275}, {470, 520, 265},
+          {620, 600, 260}, {760, 700, 255}, s.target};
 }
 
 std::shared_ptr<const Scenario> load(bool dem) {
