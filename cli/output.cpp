@@ -7,6 +7,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "sprout/input_error.hpp"
+
 namespace sprout::cli {
 
 void write_file_atomically(const std::string& file, const std::string& text) {
@@ -15,20 +17,20 @@ void write_file_atomically(const std::string& file, const std::string& text) {
   temp += ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + file + "'");
+    if (!out) throw InputError("--out", "cannot write '" + file + "' (does its folder exist?)");
     out << text;
     out.flush();
     if (!out) {
       out.close();
       std::filesystem::remove(temp);
-      throw std::runtime_error("cannot write '" + file + "' (disk full?)");
+      throw InputError("--out", "cannot write '" + file + "' (disk full?)");
     }
   }
   std::error_code ec;
   std::filesystem::rename(temp, target, ec);
   if (ec) {
     std::filesystem::remove(temp);
-    throw std::runtime_error("cannot write '" + file + "': " + ec.message());
+    throw InputError("--out", "cannot write '" + file + "': " + ec.message());
   }
 }
 

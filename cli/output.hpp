@@ -7,7 +7,7 @@
 namespace sprout::cli {
 
 // Writes text to `file` through a temporary sibling and a rename, so a crash or an error never
-// leaves a partial file. Throws std::runtime_error when the folder is not writable.
+// leaves a partial file. Throws InputError (field --out) when the file cannot be written.
 void write_file_atomically(const std::string& file, const std::string& text);
 
 // JSON to stdout when file is empty or "-", else atomically to the file.

@@ -122,6 +122,7 @@ TEST_CASE("feasibility: terrain-referenced altitude reads z above the ground") {
                         {"start", {10, 10, 300}},
                         {"target", {190, 190, 300}},
                         {"altitude", {{"min", 20}, {"max", 400}, {"reference", "terrain"}}},
+                        {"threats", nlohmann::json::array()},
                         {"terrain", {{"type", "synthetic"}, {"seed", 5}, {"max_height", 150}}}};
   const Scenario s = parse_scenario(doc, ".");
   const Vec3 mid(100, 100, s.terrain->height(100, 100) + 15);  // 15 m above ground: too low

@@ -3,6 +3,8 @@
 // B-spline to the flat control-point vector.
 #include <doctest/doctest.h>
 
+#include <set>
+
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/feasibility_penalty.hpp"
@@ -33,11 +35,21 @@ Waypoints with_interior(Waypoints path, const double* x) {
   return path;
 }
 
-// A path into trouble: through threat 3's hard radius, down into the terrain and below h_min.
+// A path into trouble: 10 m from threat 3's centre, 5 m under the highest terrain node, and
+// down to z = 80 m, below h_min (a polyline through those points, resampled to N waypoints).
 Waypoints troubled_path(const Scenario& s) {
-  Waypoints c = {s.start,        {300, 290, 295}, {420, 300, 120},
-                 {600, 520, 60}, {760, 700, 255}, s.target};
-  return BSplineBasis(c.size(), 3, s.evaluation.samples).evaluate(c);
+  const HeightField& t = *s.terrain;
+  Vec3 peak(0, 0, -1);
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    for (std::size_t c = 0; c < t.cols(); ++c) {
+      if (t.at(r, c) > peak.z()) {
+        peak = Vec3(t.origin_x() + c * t.cell_size(), t.origin_y() + r * t.cell_size(), t.at(r, c));
+      }
+    }
+  }
+  const Waypoints corners = {
+      s.start, {300, 290, 300}, peak - Vec3(0, 0, 5), {700, 650, 80}, s.target};
+  return resample_by_arc_length(corners, s.evaluation.samples);
 }
 
 }  // namespace
@@ -73,9 +85,19 @@ TEST_CASE("gradient: the threat surrogate is checked on cylinders too") {
 }
 
 TEST_CASE("gradient: the feasibility penalty matches finite differences") {
-  const auto s = test::paper();
+  // Bilinear terrain has kinks on its cell edges, where no derivative exists; a finite
+  // difference that straddles one disagrees with any gradient. Coarse 40 m cells make that rare
+  // enough for a fixed path (a straddle shows as one outlier component in the report).
+  nlohmann::json doc = scenario_to_json(*test::paper());
+  doc["terrain"]["cell_size"] = 40;
+  const auto s = std::make_shared<const Scenario>(parse_scenario(doc, "."));
   const Waypoints path = troubled_path(*s);
   REQUIRE(feasibility_penalty(*s, path, nullptr) > 0);
+  std::set<ViolationKind> kinds;
+  for (const auto& v : assess_safety(*s, path).violations) kinds.insert(v.kind);
+  CHECK(kinds.count(ViolationKind::threat_collision) == 1);
+  CHECK(kinds.count(ViolationKind::terrain_collision) == 1);
+  CHECK(kinds.count(ViolationKind::altitude_band) == 1);
   auto f = [&](const double* x, double* grad) {
     const Waypoints p = with_interior(path, x);
     if (!grad) return feasibility_penalty(*s, p, nullptr);
@@ -85,7 +107,9 @@ TEST_CASE("gradient: the feasibility penalty matches finite differences") {
     std::copy(flat.begin(), flat.end(), grad);
     return v;
   };
-  CHECK(check_gradient(f, interior(path), kStep).relative_error <= kTolerance);
+  const GradientCheck r = check_gradient(f, interior(path), kStep);
+  CAPTURE(r.worst_index);
+  CHECK(r.relative_error <= kTolerance);
 }
 
 TEST_CASE("gradient: the flat objective's chain rule through the B-spline") {

@@ -144,18 +144,10 @@ double check_terrain(const Scenario& s, const Waypoints& path, std::vector<Viola
   return min_clearance;
 }
 
-// The largest yaw (smallest cosine between horizontal legs) and pitch (steepest |dz| / h) of the
-// path, each found by comparison first so that only one arccos and one arctan are taken.
+// The largest yaw and pitch (steepest |dz| / h, found by comparison so that one arctan is taken).
 void max_angles(const Waypoints& path, double& yaw, double& pitch) {
-  double min_cos = 1.0;
-  for (std::size_t j = 1; j + 1 < path.size(); ++j) {
-    const Vec2 k1(path[j].x() - path[j - 1].x(), path[j].y() - path[j - 1].y());
-    const Vec2 k2(path[j + 1].x() - path[j].x(), path[j + 1].y() - path[j].y());
-    const double n1 = k1.norm(), n2 = k2.norm();
-    if (n1 < 1e-9 || n2 < 1e-9) continue;  // no heading: yaw 0 (cost-model §4)
-    min_cos = std::min(min_cos, std::clamp(k1.dot(k2) / (n1 * n2), -1.0, 1.0));
-  }
-  yaw = std::acos(min_cos);
+  yaw = 0;
+  for (std::size_t j = 1; j + 1 < path.size(); ++j) yaw = std::max(yaw, yaw_angle(path, j));
   double best_rise = 0, best_run = 1;  // the steepest leg so far as rise / run
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const Vec3 d = path[j + 1] - path[j];

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sprout/check_nodes.hpp"
+#include "sprout/path_angles.hpp"
 
 namespace sprout {
 namespace {
@@ -191,37 +192,25 @@ double PathConstraints::altitude_bound(const ConstraintInfo& c, const Waypoints&
   return alt - scenario_.altitude.max;
 }
 
-// Yaw as atan2(|cross|, dot) of the horizontal legs; 0 (and no gradient) for a leg under 1e-9 m.
+// The turn of path_angles.hpp; 0 (and no gradient) for a leg under 1e-9 m.
 double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
   const std::size_t j = c.index;
   const Vec2 k1(p[j].x() - p[j - 1].x(), p[j].y() - p[j - 1].y());
   const Vec2 k2(p[j + 1].x() - p[j].x(), p[j + 1].y() - p[j].y());
-  const double limit = scenario_.uav.max_yaw_deg * kDegree;
-  if (k1.norm() < 1e-9 || k2.norm() < 1e-9) return -limit;
-  const double cr = k1.x() * k2.y() - k1.y() * k2.x(), dt = k1.dot(k2);
-  const double phi = std::atan2(std::fabs(cr), dt);
-  if (g) {
-    const double sign = cr > 0 ? 1.0 : (cr < 0 ? -1.0 : 0.0);
-    const double r2 = cr * cr + dt * dt;
-    const double dc = dt * sign / r2, dd = -std::fabs(cr) / r2;
-    const Vec2 g1 = dc * Vec2(k2.y(), -k2.x()) + dd * k2;
-    const Vec2 g2 = dc * Vec2(-k1.y(), k1.x()) + dd * k1;
+  double phi = 0;
+  Vec2 g1, g2;
+  if (turn_angle(k1, k2, phi, g ? &g1 : nullptr, g ? &g2 : nullptr) && g) {
     put(g, 0, Vec3(-g1.x(), -g1.y(), 0));
     put(g, 1, Vec3(g1.x() - g2.x(), g1.y() - g2.y(), 0));
     put(g, 2, Vec3(g2.x(), g2.y(), 0));
   }
-  return phi - limit;
+  return phi - scenario_.uav.max_yaw_deg * kDegree;
 }
 
 double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
-  const Vec3 d = p[c.index + 1] - p[c.index];
-  const double h = std::hypot(d.x(), d.y());
-  const double theta = std::atan2(std::fabs(d.z()), h);
-  const double r2 = d.z() * d.z() + h * h;
-  if (g && r2 > 0) {
-    const double sign = d.z() > 0 ? 1.0 : (d.z() < 0 ? -1.0 : 0.0);
-    Vec3 dtheta(0, 0, h * sign / r2);
-    if (h > 0) dtheta.head<2>() = (-std::fabs(d.z()) / (r2 * h)) * d.head<2>();
+  Vec3 dtheta;
+  const double theta = climb_angle(p[c.index + 1] - p[c.index], g ? &dtheta : nullptr);
+  if (g) {
     put(g, 0, -dtheta);
     put(g, 1, dtheta);
   }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -13,21 +14,31 @@ namespace {
 
 constexpr std::size_t kMaxPoints = 1000000;
 
-bool parse_double(const std::string& text, double& out) {
-  std::size_t used = 0;
-  try {
-    out = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  while (used < text.size() && std::isspace(static_cast<unsigned char>(text[used]))) ++used;
-  return used == text.size() && std::isfinite(out);
-}
-
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+// A whole cell as one finite number. strtod, not stod: stod throws on a subnormal like 1e-320,
+// which is finite; an overflow comes back as infinity and is refused below.
+bool parse_double(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(out);
+}
+
+// Splits on commas keeping empty cells, the last one too ("1,2,3," has four cells).
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    cells.push_back(trim(line.substr(begin, comma - begin)));
+    if (comma == std::string::npos) return cells;
+    begin = comma + 1;
+  }
 }
 
 Waypoints read_csv(const std::string& text, const std::string& name) {
@@ -39,10 +50,7 @@ Waypoints read_csv(const std::string& text, const std::string& name) {
     ++line_no;
     line = trim(line);
     if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, ',')) cells.push_back(trim(cell));
+    const std::vector<std::string> cells = split_cells(line);
     if (path.empty() && cells.size() >= 3 && cells[0] == "x" && cells[1] == "y" &&
         cells[2] == "z") {
       continue;  // the header
@@ -71,7 +79,7 @@ Waypoints read_json(const std::string& text, const std::string& name) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and overflow such as 1e999
     throw InputError("path", name + " is not valid JSON: " + e.what());
   }
   const nlohmann::json* points = doc.is_array() ? &doc : nullptr;

@@ -70,7 +70,7 @@ struct Scenario {
   ManeuverSpec maneuver;
   Weights weights;
   EvaluationSpec evaluation;
-  std::vector<Threat> threats;
+  std::vector<Threat> threats = paper_threats();  // a file without "threats" gets Table 1's
   TerrainSpec terrain_spec;
 
   // Derived when the scenario is built (build_derived); read-only afterwards.

@@ -219,7 +219,7 @@ Scenario load_scenario_file(const std::filesystem::path& file) {
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and overflow such as 1e999
     throw InputError("scenario", "'" + file.string() + "' is not valid JSON: " + e.what());
   }
   Scenario s = parse_scenario(document, file.parent_path());

@@ -20,6 +20,17 @@ ThreatRadii derive_radii(const Threat& threat, double v, double r_u) {
   return radii;
 }
 
+std::vector<Threat> paper_threats() {
+  auto sphere = [](double x, double y, double z, double r) {
+    Threat t;
+    t.center = Vec3(x, y, z);
+    t.radius = r;
+    return t;
+  };
+  return {sphere(400, 450, 300, 20), sphere(480, 370, 300, 20), sphere(560, 290, 300, 30),
+          sphere(300, 300, 300, 30)};
+}
+
 ThreatZone make_zone(const Threat& threat, double uav_speed, double uav_safe_radius) {
   return ThreatZone{threat.shape, threat.center, threat.z_min,
                     threat.z_max, threat.radius, derive_radii(threat, uav_speed, uav_safe_radius)};

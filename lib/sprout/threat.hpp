@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "sprout/types.hpp"
 
@@ -52,6 +53,9 @@ struct ThreatZone {
     return true;
   }
 };
+// The four spheres of the paper's Table 1, the default threats (cost-model §1).
+std::vector<Threat> paper_threats();
+
 ThreatZone make_zone(const Threat& threat, double uav_speed, double uav_safe_radius);
 
 }  // namespace sprout
