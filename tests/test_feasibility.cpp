@@ -77,6 +77,7 @@ TEST_CASE("feasibility: a check node below terrain plus the safe radius") {
       {"start", {10, 10, 390}},
       {"target", {190, 190, 390}},
       {"altitude", {{"min", 0}, {"max", 400}}},
+      {"threats", nlohmann::json::array()},
       {"terrain", {{"type", "synthetic"}, {"seed", 3}, {"cell_size", 5}, {"max_height", 300}}}};
   const Scenario s = parse_scenario(doc, ".");
   // Find the highest terrain node and dive to 1 m above it.
@@ -122,6 +123,7 @@ TEST_CASE("feasibility: terrain-referenced altitude reads z above the ground") {
                         {"start", {10, 10, 300}},
                         {"target", {190, 190, 300}},
                         {"altitude", {{"min", 20}, {"max", 400}, {"reference", "terrain"}}},
+                        {"threats", nlohmann::json::array()},
                         {"threats", nlohmann::json::array()},
                         {"terrain", {{"type", "synthetic"}, {"seed", 5}, {"max_height", 150}}}};
   const Scenario s = parse_scenario(doc, ".");
