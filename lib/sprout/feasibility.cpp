@@ -176,12 +176,14 @@ const char* to_string(ViolationKind kind) {
   return "unknown";
 }
 
-SafetyReport assess_safety(const Scenario& s, const Waypoints& path) {
+SafetyReport assess_safety(const Scenario& s, const Waypoints& path, bool with_messages) {
   SafetyReport r;
   check_waypoints(s, path, r.violations);
   r.min_threat_clearance = check_threats(s, path, r.violations);
   r.min_terrain_clearance = check_terrain(s, path, r.violations);
-  for (auto& v : r.violations) v.message = describe(v, s);
+  if (with_messages) {
+    for (auto& v : r.violations) v.message = describe(v, s);
+  }
   r.feasible = r.violations.empty();
 
   constexpr double kToDeg = 180.0 / std::numbers::pi;

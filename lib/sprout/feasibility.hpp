@@ -36,6 +36,9 @@ struct SafetyReport {
 };
 
 // Exact, node by node, as cost-model §3 and §5 define it. Requires a path of n >= 2 waypoints.
-SafetyReport assess_safety(const Scenario& scenario, const Waypoints& path);
+// with_messages = false leaves Violation::message empty: a planner scoring thousands of
+// infeasible candidates needs the verdict, not the prose.
+SafetyReport assess_safety(const Scenario& scenario, const Waypoints& path,
+                           bool with_messages = true);
 
 }  // namespace sprout

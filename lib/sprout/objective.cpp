@@ -87,7 +87,8 @@ Evaluation Objective::evaluate(const Waypoints& path) const {
 
 double Objective::total(const Waypoints& path) const {
   require_path(path);
-  if (!assess_safety(*scenario_, path).feasible) return std::numeric_limits<double>::infinity();
+  if (!assess_safety(*scenario_, path, /*with_messages=*/false).feasible)
+    return std::numeric_limits<double>::infinity();
   double z = 0;
   for (const auto& t : terms_) z += t.weight * t.term->value(*scenario_, path);
   return std::isnan(z) ? std::numeric_limits<double>::infinity() : z;
