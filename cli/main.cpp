@@ -19,11 +19,13 @@ constexpr int kInternalError = 3;
 int main(int argc, char** argv) {
   CLI::App app{"sprout: three-dimensional UAV path planning over terrain through threat zones"};
   app.set_version_flag("--version", std::string("sprout ") + sprout::kVersion);
-  app.require_subcommand(1);
   const std::vector<sprout::cli::Command> commands = {
       sprout::cli::add_validate_command(app),
       sprout::cli::add_eval_command(app),
   };
+  // Set after the subcommands exist, so that only the top level keeps stray words: they become
+  // the "unknown command" message below instead of CLI11's "A subcommand is required".
+  app.allow_extras(true);
 
   try {
     app.parse(argc, argv);
@@ -38,9 +40,24 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
+    const auto extras = app.remaining();
     for (const auto& command : commands) {
-      if (command.app->parsed()) return command.run();
+      if (!command.app->parsed()) continue;
+      if (!extras.empty()) {
+        std::cerr << "sprout: unexpected argument '" << extras.front() << "' before '"
+                  << command.app->get_name() << "'\n";
+        return kBadInput;
+      }
+      return command.run();
     }
+    std::string names;
+    for (const auto& command : commands)
+      names += (names.empty() ? "" : ", ") + command.app->get_name();
+    std::cerr << "sprout: "
+              << (extras.empty() ? std::string("a command is required")
+                                 : "unknown command '" + extras.front() + "'")
+              << " (commands: " << names << "; run 'sprout --help' for usage)\n";
+    return kBadInput;
   } catch (const sprout::InputError& e) {
     std::cerr << "sprout: error: " << e.what() << "\n";
     return kBadInput;

@@ -411,7 +411,7 @@ TEST_CASE("cli: bad inputs exit 2 with one error line naming the field") {
 TEST_CASE("cli: unknown subcommands and options exit 2") {
   TempDir dir;
   for (const char* args : {"frobnicate", "eval paper --straight --bogus", "validate --frob",
-                           "--bogus", "", "eval paper --samples"}) {
+                           "--bogus", "", "eval paper --samples", "--bogus validate paper"}) {
     CAPTURE(args);
     const Run r = run_sprout(dir, args);
     check_clean(r);
@@ -419,6 +419,12 @@ TEST_CASE("cli: unknown subcommands and options exit 2") {
     CHECK_FALSE(r.err.empty());
     CHECK(contains(r.err, "sprout"));
   }
+  // The message names the stray word and the commands there are.
+  const Run r = run_sprout(dir, "frobnicate");
+  CHECK(contains(r.err, "'frobnicate'"));
+  CHECK(contains(r.err, "validate, eval"));
+  // A stray word before a command is refused, not ignored.
+  CHECK(run_sprout(dir, "--bogus validate paper").out.empty());
 }
 
 TEST_CASE("cli: --help and --version exit 0") {
