@@ -36,6 +36,20 @@ ExpectedRadii expected_radii(double r_o, double v_u, double r_u) {
   return {hard, danger};
 }
 
+// The one-hill terrain that a scenario's 10 m box with cell_size 10 and `hills: 1` asks for.
+sprout::HeightField one_hill_terrain(std::uint64_t seed, double max_height) {
+  sprout::SyntheticTerrainSpec spec;
+  spec.x_min = 0;
+  spec.x_max = 10;
+  spec.y_min = 0;
+  spec.y_max = 10;
+  spec.seed = seed;
+  spec.cell_size = 10;
+  spec.hills = 1;
+  spec.max_height = max_height;
+  return sprout::make_synthetic_terrain(spec);
+}
+
 Scenario parse_text(const std::string& text, const std::filesystem::path& base = ".") {
   return sprout::parse_scenario(json::parse(text), base);
 }
@@ -553,16 +567,7 @@ TEST_CASE("scenario: an endpoint under the terrain is refused") {
     "start": [5, 5, 300], "target": [6, 6, 300],
     "terrain": {"type": "synthetic", "seed": 3, "cell_size": 10, "hills": 1, "max_height": 2000}
   })";
-  sprout::SyntheticTerrainSpec spec;
-  spec.x_min = 0;
-  spec.x_max = 10;
-  spec.y_min = 0;
-  spec.y_max = 10;
-  spec.seed = 3;
-  spec.cell_size = 10;
-  spec.hills = 1;
-  spec.max_height = 2000;
-  const auto field = sprout::make_synthetic_terrain(spec);
+  const auto field = one_hill_terrain(3, 2000);
   REQUIRE(field.height(5, 5) >= 500 - 1e-3);
   check_refused(json::parse(text), "start", {"below the terrain", "safe radius"});
 }
@@ -612,16 +617,7 @@ TEST_CASE("scenario: a terrain-referenced altitude band reads height above groun
     "altitude": {"reference": "terrain"},
     "terrain": {"type": "synthetic", "seed": 8, "cell_size": 10, "hills": 1, "max_height": 150}
   })";
-  sprout::SyntheticTerrainSpec spec;
-  spec.x_min = 0;
-  spec.x_max = 10;
-  spec.y_min = 0;
-  spec.y_max = 10;
-  spec.seed = 8;
-  spec.cell_size = 10;
-  spec.hills = 1;
-  spec.max_height = 150;
-  REQUIRE(sprout::make_synthetic_terrain(spec).height(5, 5) >= 37.5 - 1e-3);
+  REQUIRE(one_hill_terrain(8, 150).height(5, 5) >= 37.5 - 1e-3);
   check_refused(json::parse(low), "start", {"outside altitude"});
 }
 
