@@ -26,6 +26,7 @@ find_package(GDAL CONFIG REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(plugins)
 add_subdirectory(cli)
 
 if(SPROUT_BUILD_TESTS)

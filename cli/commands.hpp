@@ -16,5 +16,6 @@ struct Command {
 
 Command add_validate_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
+Command add_plan_command(CLI::App& app);
 
 }  // namespace sprout::cli

@@ -5,7 +5,7 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB SPROUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES})
 target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sprout_tests PRIVATE sprout::core doctest::doctest GDAL::GDAL sprout_warnings)
+target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins doctest::doctest GDAL::GDAL sprout_warnings)
 
 # Tests may read the team's shared data beside the project; a user's clone has none, and those
 # tests then report themselves skipped (they print "SKIPPED:").
@@ -27,4 +27,11 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_link_libraries(sprout_bench_objective PRIVATE sprout::core benchmark::benchmark
                         sprout_warnings)
   target_compile_definitions(sprout_bench_objective PRIVATE SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+if(SPROUT_BUILD_BENCHMARKS)
+  add_executable(sprout_bench_plant_growth bench/plant_growth_bench.cpp)
+  target_link_libraries(sprout_bench_plant_growth PRIVATE sprout::core sprout::plugins
+                        sprout_warnings)
+  target_compile_definitions(sprout_bench_plant_growth PRIVATE
+                             SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

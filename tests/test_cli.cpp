@@ -16,13 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "sprout/terrain_sources.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using nlohmann::json;
-using sprout::test::TempDir;
+using namespace sprout::test;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -75,102 +76,6 @@ double straight_pitch_rad() {
 }
 double straight_maneuver_cost(std::size_t n) {
   return static_cast<double>(n - 1) * 0.4 * straight_pitch_rad() / (45 * kPi / 180);
-}
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-struct Run {
-  bool exited = false;  // ended by exit(), not by a signal
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `sprout ARGS` with stdout and stderr captured in files of `dir`.
-Run run_sprout(const TempDir& dir, const std::string& args) {
-  const auto out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = quoted(SPROUT_CLI_PATH) + " " + args + " >" + quoted(out.string()) +
-                              " 2>" + quoted(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  Run r;
-  // /bin/sh reports a child killed by signal N as exit code 128 + N.
-  r.exited = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) < 128;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
-
-// Never a signal, an uncaught exception or an internal error.
-void check_clean(const Run& r) {
-  CAPTURE(r.err);
-  CHECK(r.exited);
-  CHECK_FALSE(contains(r.err, "terminate called"));
-  CHECK_FALSE(contains(r.err, "Aborted"));
-  CHECK_FALSE(contains(r.err, "Segmentation"));
-  CHECK_FALSE(contains(r.err, "internal error"));
-}
-
-// Exit 2, nothing on stdout, exactly one "sprout: error:" line on stderr naming every word.
-void check_bad_input(const Run& r, const std::vector<std::string>& words) {
-  CAPTURE(r.out);
-  CAPTURE(r.err);
-  check_clean(r);
-  CHECK(r.code == 2);
-  CHECK(r.out.empty());
-  const auto lines = lines_of(r.err);
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("sprout: error: ", 0) == 0);
-  for (const auto& w : words) {
-    CAPTURE(w);
-    CHECK(contains(lines[0], w));
-  }
-}
-
-// --out FILE left nothing behind: neither the file nor its temporary sibling.
-void check_no_output_file(const TempDir& dir, const std::string& name) {
-  CHECK_FALSE(std::filesystem::exists(dir.file(name)));
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
-    CAPTURE(entry.path().string());
-    CHECK(entry.path().filename().string().rfind(name + ".tmp", 0) != 0);
-  }
-}
-
-json parse_json(const std::string& text) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    FAIL("not valid JSON (" << std::string(e.what()) << "): " << text);
-  }
-  return {};
 }
 
 // A straight start-target CSV of n points, header included.

@@ -1,0 +1,74 @@
+#pragma once
+// The seeder interface: a global method that grows or searches candidate paths, ranked by exact Z.
+// Every seeder (plant growth, PSO, GWO, RRT, a user's own) answers the same request with the same
+// kind of result, so that one harness compares them.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sprout/named_options.hpp"
+#include "sprout/objective.hpp"
+
+namespace sprout {
+
+// How candidate paths are carried: a clamped B-spline with this many control points (the start
+// and target pinned), sampled at the scenario's evaluation.samples waypoints.
+struct SplineSpec {
+  std::size_t control_points = 12;
+  int degree = 3;
+};
+
+// What a seeder works on.
+struct Problem {
+  std::shared_ptr<const Objective> objective;
+  SplineSpec spline;
+  const Scenario& scenario() const { return objective->scenario(); }
+};
+
+// Whichever ends first. 0 means "no limit" for evaluations and seconds; iterations always limit.
+struct Budget {
+  std::size_t iterations = 200;
+  std::size_t evaluations = 0;
+  double seconds = 0;
+};
+
+struct SeedRequest {
+  std::uint64_t seed = 1;
+  Budget budget;
+  std::size_t candidates = 5;  // k: how many distinct candidates to return at most
+};
+
+struct Candidate {
+  Waypoints path;             // exactly evaluation.samples waypoints, start ... target
+  Waypoints control_points;   // the B-spline (SplineSpec) that a refiner starts from
+  Evaluation evaluation;      // exact
+  std::size_t iteration = 0;  // the iteration (1-based) that found it
+};
+
+struct SeedResult {
+  // Feasible candidates, best exact Z first, pairwise distinct (see SeedRecorder).
+  std::vector<Candidate> candidates;
+  // When no feasible path was found: the least infeasible one seen (for the report), if any.
+  std::vector<Candidate> best_infeasible;
+  std::vector<double> history;  // best exact Z after each iteration (+inf until one is feasible)
+  std::size_t iterations = 0;
+  std::size_t evaluations = 0;  // exact evaluations of the objective
+  double seconds = 0;
+  std::size_t infeasible_offers = 0;  // candidates that scored infeasible by the exact model
+  std::string stop_reason;            // "iterations", "evaluations" or "time"
+  bool found() const { return !candidates.empty(); }
+  // The first iteration whose best is within `tolerance` (relative) of the final best; 0 when
+  // nothing feasible was found.
+  std::size_t iterations_to_within(double tolerance) const;
+};
+
+class Seeder {
+ public:
+  virtual ~Seeder() = default;
+  // Deterministic in (problem, request): the same seed gives the same result. Never throws on a
+  // hard but valid scenario: it returns a result without candidates instead.
+  virtual SeedResult seed(const Problem& problem, const SeedRequest& request) const = 0;
+};
+
+}  // namespace sprout

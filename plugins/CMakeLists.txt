@@ -1,0 +1,7 @@
+# The seeders, one folder each, registered by register_builtin_seeders() (builtin_seeders.hpp).
+file(GLOB_RECURSE SPROUT_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sprout_plugins ${SPROUT_PLUGIN_SOURCES})
+add_library(sprout::plugins ALIAS sprout_plugins)
+set_target_properties(sprout_plugins PROPERTIES OUTPUT_NAME sprout_plugins POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sprout_plugins PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(sprout_plugins PUBLIC sprout::core PRIVATE sprout_warnings)

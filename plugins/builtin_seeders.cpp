@@ -1,0 +1,18 @@
+#include "builtin_seeders.hpp"
+
+#include "plant_growth/plant_growth_seeder.hpp"
+
+namespace sprout {
+
+void register_builtin_seeders(SeederRegistry& registry) {
+  registry.add(plant_growth::mspgpp_info());
+  registry.add(plant_growth::pgpp_info());
+}
+
+SeederRegistry builtin_seeder_registry() {
+  SeederRegistry registry;
+  register_builtin_seeders(registry);
+  return registry;
+}
+
+}  // namespace sprout

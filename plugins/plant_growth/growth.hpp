@@ -1,0 +1,60 @@
+#pragma once
+// One growth run of the plant-growth planner (paper §III-A steps 1-6, with the MSPGPP strategies
+// of §III-B and §III-C as switches): buds grow from the start toward the light (the target) until
+// one reaches it; the path is read back through the parents. Smoothing, scoring and the
+// iterations of §III-D/Fig. 7 are the seeder's job (plant_growth_seeder.cpp), not this file's.
+#include <cstddef>
+#include <optional>
+
+#include "sprout/rng.hpp"
+#include "sprout/scenario.hpp"
+#include "sprout/types.hpp"
+
+namespace sprout::plant_growth {
+
+struct GrowthParams {
+  // Light field (eqs. 13-15): cubes of side `bond` within radius `search_radius` of a bud.
+  double search_radius = 50.0;  // d, m
+  double bond = 10.0;           // cube side, m
+  double shadow_factor = 0.5;   // light of a cube whose line of sight to the target a threat blocks
+  // Growth vector (eq. 17), on unit vectors: K1 toward the brightest cube, K2 toward the target,
+  // K3 along the bud's previous growth.
+  double k1 = 2.0, k2 = 0.1, k3 = 0.1;
+  double step = 20.0;  // length of one growth, m
+  // Branching (step 3, eq. 16): every `branch_age` growths a bud may spawn a new bud with
+  // probability `branch_probability`, toward a cube drawn with probability Lsum / sum Lsum.
+  int branch_age = 8;
+  double branch_probability = 0.2;
+  int max_age = 400;          // growths after which a bud dies
+  std::size_t max_buds = 16;  // at most this many live buds grow per cycle (the brightest)
+  std::size_t max_cycles = 2000;
+  // Strategies (the switches that turn PGPP into MSPGPP).
+  bool threat_sphere = false;   // obstacles are their hard radius R_hard (eq. 18) instead of R_o
+  bool avoidance_cone = false;  // eqs. 19-28: turn growth out of the nearest threat's cone
+  // Cubes inside a danger zone (l < L) are dimmed by shadow_factor too (MSPGPP's threat level
+  // made visible to the growth; an extension, see docs/algorithms.md).
+  bool danger_shadow = false;
+  // The growth cube is drawn among this many brightest cubes (eq. 16 restricted to them); 1
+  // always takes the brightest. At most LightField::kBrightest (6).
+  std::size_t choice_pool = 1;
+};
+
+struct GrowthOutcome {
+  std::optional<Waypoints> path;      // start ... target, when a bud reached the target
+  std::size_t cycles = 0;             // growth cycles run
+  std::size_t nodes = 0;              // nodes grown
+  std::size_t light_evaluations = 0;  // cube light values computed (a cost measure)
+};
+
+// Deterministic given the scenario, the parameters and the generator's state (rng is drawn only
+// for branching, its roulette, and the rare tie of a growth aimed dead at a threat's centre).
+// The run's obstacles are the threats at R_o, or at radii.hard with threat_sphere, the box, the
+// altitude band and the terrain + R_u (obstacle_model.hpp); every growth is checked at the
+// scenario's check-node spacing, so a path is clear of them node by node (with threat_sphere it
+// passes assess_safety's threat check). A path is nullopt when every bud died (age > max_age) or
+// max_cycles ran out; a search range with no cube (search_radius too small for bond) lights
+// nothing and grows nothing. Throws std::invalid_argument when search_radius, bond or step is not
+// positive and finite, or branch_age is not positive.
+GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rng);
+
+}  // namespace sprout::plant_growth

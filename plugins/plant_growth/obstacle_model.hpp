@@ -1,0 +1,43 @@
+#pragma once
+// The obstacle model of one growth run: which radius makes a threat solid (R_o for PGPP, the
+// threat sphere's R_hard for MSPGPP, eq. 18) and the clearance tests that the light field and the
+// growth step share, so that both see the same obstacles.
+#include <cstddef>
+#include <vector>
+
+#include "sprout/scenario.hpp"
+#include "sprout/types.hpp"
+
+namespace sprout::plant_growth {
+
+class ObstacleModel {
+ public:
+  // threat_sphere: a threat is solid out to radii.hard (eq. 18, cost-model §2) instead of R_o.
+  ObstacleModel(const Scenario& scenario, bool threat_sphere);
+
+  const Scenario& scenario() const { return *scenario_; }
+  // The radius within which zone o is solid for this run (l <= radius collides, as in eq. 7).
+  double radius(std::size_t o) const { return radius_[o]; }
+
+  // Whether a node may stand at p: inside the box and the altitude band (eq. 4), outside every
+  // threat, and at least R_u above the terrain (cost-model §5).
+  bool free_point(const Vec3& p) const;
+  // Whether p lies in a threat (l <= radius).
+  bool in_threat(const Vec3& p) const;
+  // Whether the growth a -> b is clear: b is a free point and every check node of the segment
+  // (spacing evaluation.threat_step, cost-model §3) is outside every threat and above terrain +
+  // R_u. a is assumed clear already (it is a grown node). The box and an absolute altitude band
+  // are convex, so the end points decide them.
+  bool segment_clear(const Vec3& a, const Vec3& b) const;
+  // Whether the straight line a -> b passes within radius(o) of zone o (a shadow, eq. 14), exactly
+  // over the continuous segment; a cylinder counts only the part of the line inside its z range.
+  bool occludes(std::size_t o, const Vec3& a, const Vec3& b) const;
+  // Whether any threat occludes a -> b.
+  bool occluded(const Vec3& a, const Vec3& b) const;
+
+ private:
+  const Scenario* scenario_;
+  std::vector<double> radius_;
+};
+
+}  // namespace sprout::plant_growth

@@ -1,0 +1,34 @@
+#pragma once
+// The plant-growth seeder: MaxIt growth runs (growth.hpp), each path smoothed and scored by the
+// exact Z, the best distinct ones kept (paper Fig. 7). `pgpp` and `mspgpp` are two presets of it
+// that differ only in the four strategy switches.
+#include "growth.hpp"
+#include "sprout/seeder.hpp"
+#include "sprout/seeder_registry.hpp"
+
+namespace sprout::plant_growth {
+
+struct Strategies {
+  bool threat_sphere = false;    // §III-B, eq. 18
+  bool avoidance_cone = false;   // §III-C, eqs. 19-28
+  bool danger_shadow = false;    // growth shuns danger zones (sprout's extension)
+  bool smoothing = false;        // §III-D: a B-spline through the grown path
+  bool bezier = false;           // smoothing by eq. 29 as printed (a Bezier curve) instead
+  bool multi_objective = false;  // rank paths by the exact Z (eq. 12) rather than by length
+};
+
+class PlantGrowthSeeder final : public Seeder {
+ public:
+  PlantGrowthSeeder(GrowthParams growth, Strategies strategies);
+  SeedResult seed(const Problem& problem, const SeedRequest& request) const override;
+
+ private:
+  GrowthParams growth_;
+  Strategies strategies_;
+};
+
+// The registry entries "mspgpp" (all four strategies on) and "pgpp" (all off).
+SeederInfo mspgpp_info();
+SeederInfo pgpp_info();
+
+}  // namespace sprout::plant_growth

@@ -1,0 +1,102 @@
+// `sprout plan` as a user runs it: exit codes, the result JSON, the summary, bad options.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "cli_runner.hpp"
+
+using namespace sprout::test;
+
+TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete result") {
+  TempDir dir;
+  const Run r = run_sprout(
+      dir, "plan --iterations 30 --seed 3 --out " + quoted(dir.file("result.json").string()));
+  check_clean(r);
+  CHECK(r.code == 0);
+  CHECK(r.out.empty());  // the result went to the file
+  CHECK(contains(r.err, "mspgpp on 'paper' (seed 3): feasible"));
+  const json j = parse_json(read_text(dir.file("result.json")));
+  CHECK(j.at("status") == "feasible");
+  CHECK(j.at("feasible") == true);
+  CHECK(j.at("seeder") == "mspgpp");
+  CHECK(j.at("seed") == 3);
+  REQUIRE(j.at("path").size() == 100);
+  CHECK(j.at("path").front() == json::array({100.0, 100.0, 300.0}));
+  CHECK(j.at("control_points").size() == 12);
+  CHECK(j.at("history").size() == 30);
+  CHECK(j.at("iterations") == 30);
+  CHECK(j.at("iterations_to_best").get<int>() >= 1);
+  CHECK(j.at("evaluations").get<int>() >= 1);
+  CHECK(j.at("timing_ms").get<double>() > 0);
+  CHECK(j.at("options").at("avoidance_cone") == true);
+  CHECK(std::isfinite(j.at("cost").at("total").get<double>()));
+  // The history ends at the reported cost.
+  CHECK(j.at("history").back().get<double>() == j.at("cost").at("total").get<double>());
+}
+
+TEST_CASE("plan cli: the result evaluates to the same cost with `sprout eval`") {
+  TempDir dir;
+  const auto result = dir.file("result.json");
+  Run r =
+      run_sprout(dir, "plan paper --seeder pgpp --iterations 20 --out " + quoted(result.string()));
+  check_clean(r);
+  REQUIRE(r.code == 0);
+  const json planned = parse_json(read_text(result));
+  r = run_sprout(dir, "eval paper --path " + quoted(result.string()));
+  check_clean(r);
+  REQUIRE(r.code == 0);
+  const json evaluated = parse_json(r.out);
+  CHECK(evaluated.at("cost").at("total").get<double>() ==
+        doctest::Approx(planned.at("cost").at("total").get<double>()).epsilon(1e-12));
+}
+
+TEST_CASE("plan cli: the same seed gives the same path; options are set by name") {
+  TempDir dir;
+  Run a = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");
+  Run b = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");
+  check_clean(a);
+  REQUIRE(a.code == 0);
+  const json ja = parse_json(a.out), jb = parse_json(b.out);
+  CHECK(ja.at("path") == jb.at("path"));
+  CHECK(ja.at("options").at("step") == 25.0);
+  CHECK(ja.at("options").at("smoothing") == false);
+}
+
+TEST_CASE("plan cli: an unreachable target exits 1 with a result that says why") {
+  TempDir dir;
+  json threats = json::array();
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * 3.14159265358979 * i / 16;
+    threats.push_back({{"shape", "cylinder"},
+                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
+                       {"radius", 20},
+                       {"hard_radius", 30},
+                       {"danger_radius", 40}});
+  }
+  const auto scenario = dir.write("walled.json", json{{"threats", threats}}.dump());
+  const auto out = dir.file("result.json");
+  const Run r = run_sprout(
+      dir, "plan " + quoted(scenario.string()) + " --iterations 5 --out " + quoted(out.string()));
+  check_clean(r);
+  CHECK(r.code == 1);
+  CHECK(contains(r.err, "no feasible path"));
+  const json j = parse_json(read_text(out));
+  CHECK(j.at("status") == "no feasible path");
+  CHECK(j.at("feasible") == false);
+  CHECK_FALSE(j.at("message").get<std::string>().empty());
+  CHECK(j.at("iterations") == 5);
+}
+
+TEST_CASE("plan cli: bad options exit 2 naming the option, with no output file") {
+  TempDir dir;
+  const std::string out = " --out " + quoted(dir.file("r.json").string());
+  check_bad_input(run_sprout(dir, "plan --seeder mspgp" + out), {"--seeder", "mspgpp"});
+  check_bad_input(run_sprout(dir, "plan --set stepp=3" + out), {"--set stepp", "step"});
+  check_bad_input(run_sprout(dir, "plan --set step=-1" + out), {"--set step", "must be in"});
+  check_bad_input(run_sprout(dir, "plan --set step" + out), {"--set", "name=value"});
+  check_bad_input(run_sprout(dir, "plan --iterations 0" + out), {"--iterations"});
+  check_bad_input(run_sprout(dir, "plan --candidates 0" + out), {"--candidates"});
+  check_bad_input(run_sprout(dir, "plan --control-points 3 --degree 3" + out),
+                  {"--control-points"});
+  check_no_output_file(dir, "r.json");
+}
