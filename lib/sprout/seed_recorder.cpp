@@ -28,11 +28,16 @@ double mean_waypoint_distance(const Waypoints& a, const Waypoints& b) {
 
 std::size_t SeedResult::iterations_to_within(double tolerance) const {
   if (!found() || history.empty()) return 0;
+  // The first iteration from which the history stays within the tolerance of its final value:
+  // for a history that only falls, the first one within it; for one that wanders (a pool not
+  // ranked by Z), the point after its last excursion.
   const double final_best = history.back();
-  for (std::size_t i = 0; i < history.size(); ++i) {
-    if (history[i] <= final_best * (1 + tolerance)) return i + 1;
+  std::size_t settled = history.size();
+  while (settled > 0 && std::fabs(history[settled - 1] - final_best) <=
+                            tolerance * std::fabs(final_best)) {
+    --settled;
   }
-  return history.size();
+  return settled + 1;
 }
 
 SeedRecorder::SeedRecorder(const Problem& problem, const SeedRequest& request, Ranking ranking)

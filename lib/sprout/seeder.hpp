@@ -58,8 +58,8 @@ struct SeedResult {
   std::size_t infeasible_offers = 0;  // candidates that scored infeasible by the exact model
   std::string stop_reason;            // "iterations", "evaluations" or "time"
   bool found() const { return !candidates.empty(); }
-  // The first iteration whose best is within `tolerance` (relative) of the final best; 0 when
-  // nothing feasible was found.
+  // The first iteration (1-based) from which the history stays within `tolerance` (relative) of
+  // its final value; 0 when nothing feasible was found.
   std::size_t iterations_to_within(double tolerance) const;
 };
 

@@ -14,9 +14,11 @@ PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies)
   growth_.danger_shadow = strategies_.danger_shadow;
 }
 
-// Each iteration is one complete growth run from the start (Fig. 7). A smoothed path that cuts
-// into an obstacle the grown polyline avoided is not silently kept: the run's raw polyline (at N
-// waypoints) is scored too, and the pool keeps whichever is better.
+// Each iteration is one complete growth run from the start (Fig. 7). Grown paths hug the obstacle
+// radius, so a smooth curve through them can cut into an obstacle the polyline avoided: the
+// smoothing then tightens (a B-spline with 2x, then 4x the control points, following the
+// polyline more closely) and, if even that is infeasible, the raw polyline at N waypoints is
+// scored. Every try is an exact evaluation and is counted.
 SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& request) const {
   const Scenario& s = problem.scenario();
   const std::size_t n = s.evaluation.samples;
@@ -34,8 +36,15 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
         if (strategies_.bezier) {
           z = recorder.offer_path(bezier_smooth(raw, n));
         } else {
+          const SplineSpec& spline = problem.spline;
           z = recorder.offer_controls(
-              fit_control_points(raw, problem.spline.control_points, problem.spline.degree));
+              fit_control_points(raw, spline.control_points, spline.degree));
+          for (std::size_t m = 2 * spline.control_points;
+               !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
+            const Waypoints tight =
+                fit_control_points(raw, m, spline.degree, std::max<std::size_t>(200, 2 * m));
+            z = recorder.offer_path(BSplineBasis(m, spline.degree, n).evaluate(tight));
+          }
         }
         if (!std::isfinite(z)) recorder.offer_path(resample_by_arc_length(raw, n));
       }

@@ -77,9 +77,16 @@ int main(int argc, char** argv) {
       {"pgpp + threat_sphere", "pgpp", {"threat_sphere=on"}},
       {"pgpp + avoidance_cone", "pgpp", {"avoidance_cone=on"}},
       {"pgpp + smoothing", "pgpp", {"smoothing=on"}},
+      {"pgpp + danger_shadow", "pgpp", {"danger_shadow=on"}},
       {"pgpp + multi_objective", "pgpp", {"multi_objective=on"}},
       {"pgpp + cone + smoothing (Fig. 5-6)", "pgpp", {"avoidance_cone=on", "smoothing=on"}},
       {"mspgpp, Bezier smoothing (eq. 29)", "mspgpp", {"bezier=on"}},
+      {"mspgpp - threat_sphere", "mspgpp", {"threat_sphere=off"}},
+      {"mspgpp - avoidance_cone", "mspgpp", {"avoidance_cone=off"}},
+      {"mspgpp - danger_shadow", "mspgpp", {"danger_shadow=off"}},
+      {"mspgpp - smoothing", "mspgpp", {"smoothing=off"}},
+      {"mspgpp - multi_objective", "mspgpp", {"multi_objective=off"}},
+      {"mspgpp, choice_pool 1 (always the brightest cube)", "mspgpp", {"choice_pool=1"}},
   };
   measure(resolve_scenario("paper"), variants, seeds, iterations);
   const auto dem = std::filesystem::path(SPROUT_SOURCE_DIR) / "examples/scenarios/paper-dem.json";
