@@ -17,5 +17,6 @@ struct Command {
 Command add_validate_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
+Command add_list_command(CLI::App& app);
 
 }  // namespace sprout::cli

@@ -100,3 +100,24 @@ TEST_CASE("plan cli: bad options exit 2 naming the option, with no output file")
                   {"--control-points"});
   check_no_output_file(dir, "r.json");
 }
+
+TEST_CASE("plan cli: sprout list shows every seeder with its options") {
+  TempDir dir;
+  Run r = run_sprout(dir, "list");
+  check_clean(r);
+  CHECK(r.code == 0);
+  CHECK(contains(r.out, "mspgpp"));
+  CHECK(contains(r.out, "pgpp"));
+  CHECK(contains(r.out, "avoidance_cone"));
+  r = run_sprout(dir, "list --json");
+  const json j = parse_json(r.out);
+  REQUIRE(j.at("seeders").size() >= 2);
+  for (const auto& seeder : j.at("seeders")) {
+    CAPTURE(seeder.at("name"));
+    CHECK_FALSE(seeder.at("options").empty());
+    for (const auto& o : seeder.at("options")) {
+      CHECK(o.at("default").get<double>() >= o.at("min").get<double>());
+      CHECK(o.at("default").get<double>() <= o.at("max").get<double>());
+    }
+  }
+}

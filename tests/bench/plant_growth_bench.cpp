@@ -35,7 +35,7 @@ void measure(const Scenario& scenario, const std::vector<Variant>& variants, int
   const Problem problem{objective, SplineSpec{}};
   std::printf("\n### %s, %d seeds, %zu iterations\n\n", scenario.name.c_str(), seeds, iterations);
   std::printf(
-      "| variant | median Z | best Z | worst Z | runs feasible | infeasible paths grown "
+      "| variant | median Z | best Z | worst Z | runs feasible | infeasible candidates scored "
       "| median iterations to within 1 %% | median time, s |\n|---|---|---|---|---|---|---|---|\n");
   for (const auto& v : variants) {
     OptionValues options = registry.default_options(v.seeder);

@@ -1,0 +1,84 @@
+// `sprout list`: the seeders with their named options (defaults, ranges, one line each), and the
+// cost terms of the objective.
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "builtin_seeders.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+
+namespace sprout::cli {
+namespace {
+
+std::string format_value(const OptionSpec& spec, double v) {
+  if (spec.kind == OptionKind::boolean) return v != 0 ? "on" : "off";
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string format_range(const OptionSpec& spec) {
+  if (spec.kind == OptionKind::boolean) return "on|off";
+  std::ostringstream s;  // (a stream: g++ 12 warns falsely on chained string concatenation)
+  s << '[' << spec.min << ", " << spec.max << ']';
+  return s.str();
+}
+
+nlohmann::json registry_json(const SeederRegistry& registry) {
+  nlohmann::json seeders = nlohmann::json::array();
+  for (const auto& name : registry.names()) {
+    const SeederInfo& info = registry.info(name);
+    nlohmann::json options = nlohmann::json::array();
+    for (const auto& o : info.options) {
+      options.push_back({{"name", o.name},
+                         {"description", o.description},
+                         {"kind", o.kind == OptionKind::boolean   ? "boolean"
+                                  : o.kind == OptionKind::integer ? "integer"
+                                                                  : "real"},
+                         {"default", o.default_value},
+                         {"min", o.min},
+                         {"max", o.max}});
+    }
+    seeders.push_back({{"name", name},
+                       {"description", info.description},
+                       {"capabilities", info.capabilities},
+                       {"options", options}});
+  }
+  return {{"seeders", seeders},
+          {"cost_terms", {"length", "altitude", "threat", "maneuver"}}};
+}
+
+void print_registry(const SeederRegistry& registry) {
+  std::cout << "seeders (sprout plan --seeder NAME --set option=value):\n";
+  for (const auto& name : registry.names()) {
+    const SeederInfo& info = registry.info(name);
+    std::cout << "\n  " << name << ": " << info.description << "\n";
+    for (const auto& o : info.options) {
+      std::cout << "    " << std::left << std::setw(20) << o.name << std::setw(7)
+                << format_value(o, o.default_value) << std::setw(16) << format_range(o)
+                << o.description << "\n";
+    }
+  }
+  std::cout << "\ncost terms (scenario weights.<name>): length (Z1), altitude (Z2), threat (Z3), "
+               "maneuver (Z4)\n";
+}
+
+}  // namespace
+
+Command add_list_command(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  auto* command = app.add_subcommand("list", "List seeders, their options, and the cost terms");
+  command->add_flag("--json", *json, "Print as JSON");
+  return {command, [json] {
+            const SeederRegistry registry = builtin_seeder_registry();
+            if (*json) {
+              emit_json(registry_json(registry), "");
+            } else {
+              print_registry(registry);
+            }
+            return 0;
+          }};
+}
+
+}  // namespace sprout::cli
