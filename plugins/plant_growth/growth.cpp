@@ -87,7 +87,8 @@ class Run {
   }
 
   // Step 3's selection: drops dead buds (age > max_age), then keeps the max_buds brightest tips
-  // (ties: the older node first) in growing_. False when no bud is alive.
+  // (ties: the older node first) in growing_; the others age in place. False when no bud is
+  // alive.
   bool rank_buds() {
     std::erase_if(tips_, [&](std::size_t i) {
       Node& n = nodes_[i];
@@ -104,6 +105,9 @@ class Run {
                         }
                         return a < b;
                       });
+    // A tip that waits this cycle ages too: otherwise buds outranked for ever would live until
+    // max_cycles, and a run toward an unreachable target would take far longer to give up.
+    for (std::size_t r = k; r < growing_.size(); ++r) ++nodes_[growing_[r]].age;
     growing_.resize(k);
     return true;
   }

@@ -25,7 +25,7 @@ struct GrowthParams {
   // probability `branch_probability`, toward a cube drawn with probability Lsum / sum Lsum.
   int branch_age = 8;
   double branch_probability = 0.2;
-  int max_age = 400;          // growths after which a bud dies
+  int max_age = 150;  // cycles a bud lives: 150 growths of 20 m are 3 km, three times the map
   std::size_t max_buds = 16;  // at most this many live buds grow per cycle (the brightest)
   std::size_t max_cycles = 2000;
   // Strategies (the switches that turn PGPP into MSPGPP).

@@ -74,7 +74,7 @@ std::vector<OptionSpec> growth_options() {
        static_cast<double>(d.branch_age), 1, 10000},
       {"branch_probability", "chance of a branch at each branching age (step 3)", OptionKind::real,
        d.branch_probability, 0, 1},
-      {"max_age", "growths after which a bud dies (step 3)", OptionKind::integer,
+      {"max_age", "cycles a bud lives, growing or waiting (step 3)", OptionKind::integer,
        static_cast<double>(d.max_age), 1, 100000},
       {"max_buds", "live buds grown per cycle, brightest first", OptionKind::integer,
        static_cast<double>(d.max_buds), 1, 10000},
