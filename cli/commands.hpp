@@ -18,5 +18,6 @@ Command add_validate_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_list_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 }  // namespace sprout::cli

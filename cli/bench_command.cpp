@@ -1,0 +1,147 @@
+// `sprout bench [SCENARIO...] --seeders a,b,c --runs R --iterations N --out DIR`: every seeder on
+// every scenario for R seeds under one budget; the Table 5 layout on stdout, everything in DIR.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "builtin_seeders.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "sprout/bench_report.hpp"
+#include "sprout/input_error.hpp"
+#include "sprout/scenario_io.hpp"
+
+namespace sprout::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::string> scenarios;
+  std::string seeders;
+  std::size_t runs = 10;
+  std::size_t iterations = 50;
+  std::size_t evaluations = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> settings;
+  std::string out;
+};
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+// A scenario name as a file-name part: letters, digits, '-' and '_' only.
+std::string file_part(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
+  return out.empty() ? "scenario" : out;
+}
+
+// --set seeder.option=value applies to that seeder only.
+void apply_settings(const std::vector<std::string>& settings,
+                    const std::vector<std::string>& seeders, std::vector<OptionValues>& options) {
+  for (const auto& s : settings) {
+    const auto dot = s.find('.');
+    if (dot == std::string::npos || dot == 0) {
+      throw InputError("--set", "expected seeder.option=value, got '" + s + "'");
+    }
+    const std::string seeder = s.substr(0, dot);
+    bool applied = false;
+    for (std::size_t k = 0; k < seeders.size(); ++k) {
+      if (seeders[k] != seeder) continue;
+      options[k].assign(s.substr(dot + 1));
+      applied = true;
+    }
+    if (!applied) throw InputError("--set", "'" + seeder + "' is not among --seeders");
+  }
+}
+
+int run(const BenchOptions& o) {
+  if (o.runs < 1 || o.runs > 10000) throw InputError("--runs", "must be between 1 and 10000");
+  if (o.iterations < 1 || o.iterations > 10000000) {
+    throw InputError("--iterations", "must be between 1 and 10000000");
+  }
+  const SeederRegistry registry = builtin_seeder_registry();
+  BenchConfig config;
+  config.seeders = o.seeders.empty() ? registry.names() : split_list(o.seeders);
+  if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
+  std::vector<OptionValues> options;
+  for (const auto& name : config.seeders) options.push_back(registry.default_options(name));
+  apply_settings(o.settings, config.seeders, options);
+  std::set<std::string> names;
+  for (const auto& s : o.scenarios.empty() ? std::vector<std::string>{"paper"} : o.scenarios) {
+    config.scenarios.push_back(std::make_shared<const Scenario>(resolve_scenario(s)));
+    if (!names.insert(config.scenarios.back()->name).second) {
+      throw InputError("scenario", "two scenarios are named '" + config.scenarios.back()->name +
+                                       "'; give each its own \"name\"");
+    }
+  }
+  config.runs = o.runs;
+  config.budget = Budget{o.iterations, o.evaluations, 0};
+  config.first_seed = o.seed;
+  if (!o.out.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    if (ec) throw InputError("--out", "cannot create folder '" + o.out + "': " + ec.message());
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  auto progress = [&](const std::string& scenario, const std::string& seeder, std::size_t r,
+                      std::size_t n) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (elapsed >= 2.0) {
+      std::cerr << "bench: " << scenario << " / " << seeder << " run " << r + 1 << " of " << n
+                << " (" << static_cast<int>(elapsed) << " s)\n";
+    }
+  };
+  const BenchResult result = run_bench(config, registry, options, progress);
+
+  const std::string table = bench_markdown(result);
+  std::cout << table;
+  if (!o.out.empty()) {
+    const std::filesystem::path dir(o.out);
+    write_file_atomically((dir / "summary.md").string(), table);
+    write_file_atomically((dir / "runs.csv").string(), bench_csv(result));
+    write_file_atomically((dir / "bench.json").string(), bench_json(result).dump(1) + "\n");
+    for (const auto& s : config.scenarios) {
+      const std::string part = file_part(s->name);
+      write_file_atomically((dir / ("convergence-" + part + ".svg")).string(),
+                            bench_convergence_svg(result, s->name));
+      write_file_atomically((dir / ("paths-" + part + ".svg")).string(),
+                            bench_top_view_svg(result, *s));
+    }
+    std::cerr << "bench: wrote summary.md, runs.csv, bench.json and figures to " << o.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* command = app.add_subcommand(
+      "bench", "Compare seeders over many seeds: the paper's Table 5, CSV, JSON and figures");
+  command->add_option("scenarios", o->scenarios,
+                      "Scenario files or built-in names (default paper)");
+  command->add_option("--seeders", o->seeders, "Comma-separated seeders (default: all)");
+  command->add_option("--runs", o->runs, "Seeds per seeder and scenario")->capture_default_str();
+  command->add_option("--iterations", o->iterations, "Iteration budget of every run (paper: 50)")
+      ->capture_default_str();
+  command->add_option("--evaluations", o->evaluations, "Evaluation budget too (0: none)")
+      ->capture_default_str();
+  command->add_option("--seed", o->seed, "Seed of the first run; run r uses seed + r")
+      ->capture_default_str();
+  command->add_option("--set", o->settings, "seeder.option=value for one seeder (repeatable)");
+  command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
+  return {command, [o] { return run(*o); }};
+}
+
+}  // namespace sprout::cli

@@ -1,0 +1,59 @@
+#pragma once
+// The comparison harness behind `sprout bench`: every seeder on every scenario for R seeds under
+// the same budget, with every run's figures kept (paper §IV-B, Table 5).
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sprout/seeder_registry.hpp"
+
+namespace sprout {
+
+struct BenchConfig {
+  std::vector<std::shared_ptr<const Scenario>> scenarios;
+  std::vector<std::string> seeders;
+  std::size_t runs = 10;
+  Budget budget{50, 0, 0};       // the paper compares at 50 iterations
+  std::uint64_t first_seed = 1;  // run r uses seed first_seed + r
+  SplineSpec spline;
+  std::size_t candidates = 5;
+};
+
+struct BenchRun {
+  std::string scenario, seeder;
+  std::uint64_t seed = 0;
+  bool feasible = false;
+  Evaluation best;      // of the best candidate (default when none)
+  Waypoints best_path;  // empty when none
+  std::vector<double> history;
+  std::size_t iterations = 0, evaluations = 0, iterations_to_1pct = 0;
+  double seconds = 0;
+};
+
+struct BenchSummary {
+  std::string scenario, seeder;
+  std::size_t runs = 0, feasible_runs = 0;
+  double best = 0, median = 0, worst = 0;  // over feasible runs; +inf when none
+  double median_iterations_to_1pct = 0, median_seconds = 0, median_evaluations = 0;
+  std::vector<double> median_history;  // per iteration, the median over runs (inf counts as inf)
+  std::size_t best_run = 0;            // index into the runs of the lowest Z
+};
+
+struct BenchResult {
+  std::vector<BenchRun> runs;
+  std::vector<BenchSummary> summaries;  // scenario-major, in the order of the config
+};
+
+// progress(scenario, seeder, run index, run count) is called before each run.
+using BenchProgress =
+    std::function<void(const std::string&, const std::string&, std::size_t, std::size_t)>;
+
+// Throws InputError naming the seeder or option when one is unknown.
+BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
+                      const std::vector<OptionValues>& options, const BenchProgress& progress);
+
+double median_of(std::vector<double> values);
+
+}  // namespace sprout

@@ -1,0 +1,106 @@
+// The comparison harness and what it writes: statistics from the runs, CSV, JSON, SVG figures
+// (rendered with a real SVG renderer), and `sprout bench` as a user runs it.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "builtin_seeders.hpp"
+#include "cli_runner.hpp"
+#include "scenario_fixtures.hpp"
+#include "sprout/bench_report.hpp"
+
+using namespace sprout;
+using namespace sprout::test;
+
+namespace {
+
+BenchResult small_bench() {
+  const SeederRegistry registry = builtin_seeder_registry();
+  BenchConfig config;
+  config.scenarios = {test::paper()};
+  config.seeders = {"mspgpp", "pgpp"};
+  config.runs = 3;
+  config.budget = Budget{6, 0, 0};
+  std::vector<OptionValues> options;
+  for (const auto& s : config.seeders) options.push_back(registry.default_options(s));
+  return run_bench(config, registry, options, nullptr);
+}
+
+// Renders an SVG file to PNG with rsvg-convert; true when it produced a non-empty picture.
+bool renders(const TempDir& dir, const std::string& svg_text, const std::string& name) {
+  const auto svg = dir.write(name + ".svg", svg_text);
+  const auto png = dir.file(name + ".png");
+  const std::string command =
+      "rsvg-convert " + quoted(svg.string()) + " -o " + quoted(png.string()) + " 2>/dev/null";
+  return std::system(command.c_str()) == 0 && std::filesystem::exists(png) &&
+         std::filesystem::file_size(png) > 1000;
+}
+
+}  // namespace
+
+TEST_CASE("bench: summaries are the statistics of the runs") {
+  const BenchResult r = small_bench();
+  REQUIRE(r.runs.size() == 6);
+  REQUIRE(r.summaries.size() == 2);
+  for (const auto& s : r.summaries) {
+    CAPTURE(s.seeder);
+    std::vector<double> z;
+    for (const auto& run : r.runs) {
+      if (run.seeder == s.seeder && run.feasible) z.push_back(run.best.total);
+    }
+    CHECK(s.feasible_runs == z.size());
+    REQUIRE_FALSE(z.empty());
+    std::sort(z.begin(), z.end());
+    CHECK(s.best == z.front());
+    CHECK(s.worst == z.back());
+    CHECK(s.median == z[z.size() / 2]);  // 3 runs: the middle one
+    CHECK(r.runs[s.best_run].best.total == s.best);
+    CHECK(s.median_history.size() == 6);
+  }
+  // Seeds are first_seed + r.
+  CHECK(r.runs[0].seed == 1);
+  CHECK(r.runs[2].seed == 3);
+}
+
+TEST_CASE("bench: CSV, JSON and Markdown hold every run") {
+  const BenchResult r = small_bench();
+  const std::string csv = bench_csv(r);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 7);  // header + 6 runs
+  CHECK(csv.rfind("scenario,seeder,seed,feasible,total", 0) == 0);
+  const nlohmann::json j = bench_json(r);
+  CHECK(j.at("runs").size() == 6);
+  CHECK(j.at("runs")[0].at("history").size() == 6);
+  CHECK(j.at("summaries").size() == 2);
+  const std::string md = bench_markdown(r);
+  CHECK(md.find("| mspgpp |") != std::string::npos);
+  CHECK(md.find("| pgpp |") != std::string::npos);
+  CHECK(md.find("time / mspgpp") != std::string::npos);
+}
+
+TEST_CASE("bench: the figures render as pictures") {
+  TempDir dir;
+  const BenchResult r = small_bench();
+  const auto scenario = test::paper();
+  CHECK(renders(dir, bench_convergence_svg(r, "paper"), "convergence"));
+  CHECK(renders(dir, bench_top_view_svg(r, *scenario), "paths"));
+}
+
+TEST_CASE("bench cli: writes the table and the files, refuses bad settings") {
+  TempDir dir;
+  const auto out = dir.file("bench");
+  Run r = run_sprout(dir, "bench paper --seeders mspgpp,pgpp --runs 2 --iterations 4 --out " +
+                              quoted(out.string()));
+  check_clean(r);
+  CHECK(r.code == 0);
+  CHECK(contains(r.out, "| mspgpp |"));
+  for (const char* f :
+       {"summary.md", "runs.csv", "bench.json", "convergence-paper.svg", "paths-paper.svg"}) {
+    CAPTURE(f);
+    CHECK(std::filesystem::exists(out / f));
+  }
+  check_bad_input(run_sprout(dir, "bench --seeders mspgpp,nonesuch --runs 1"), {"--seeder"});
+  check_bad_input(run_sprout(dir, "bench --seeders mspgpp --set pgpp.step=3"), {"--set"});
+  check_bad_input(run_sprout(dir, "bench --seeders mspgpp --set mspgpp.stepp=3"), {"--set"});
+  check_bad_input(run_sprout(dir, "bench --runs 0"), {"--runs"});
+}
