@@ -171,15 +171,23 @@ std::string top_view_svg(const std::string& title, const Scenario& sc,
     const int ny = std::max(1, static_cast<int>(std::lround(nx * (y1 - y0) / (x1 - x0))));
     const double lo = sc.terrain->min_height(), hi = std::max(sc.terrain->max_height(), lo + 1e-9);
     const double cw = plot_w / nx, ch = scale * (y1 - y0) / ny;
+    // Neighbouring cells of one band along a row merge into one rectangle, which keeps the file
+    // small (a tenth of one rectangle per cell).
+    auto band_at = [&](int i, int j) {
+      const double x = x0 + (i + 0.5) * (x1 - x0) / nx, y = y0 + (j + 0.5) * (y1 - y0) / ny;
+      const double t = (sc.terrain->height(x, y) - lo) / (hi - lo);
+      return std::clamp(static_cast<int>(t * 8), 0, 7);  // 8 bands, like contours
+    };
     for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const double x = x0 + (i + 0.5) * (x1 - x0) / nx, y = y0 + (j + 0.5) * (y1 - y0) / ny;
-        const double t = (sc.terrain->height(x, y) - lo) / (hi - lo);
-        const int band = std::clamp(static_cast<int>(t * 8), 0, 7);  // 8 bands, like contours
+      for (int i = 0; i < nx;) {
+        const int band = band_at(i, j);
+        int run = 1;
+        while (i + run < nx && band_at(i + run, j) == band) ++run;
         const int g = 150 + band * 13;
         s << "<rect x=\"" << num(kLeft + i * cw) << "\" y=\"" << num(kTop + plot_h - (j + 1) * ch)
-          << "\" width=\"" << num(cw + 0.3) << "\" height=\"" << num(ch + 0.3) << "\" fill=\"rgb("
-          << g << "," << g + 8 << "," << g - 10 << ")\"/>\n";
+          << "\" width=\"" << num(run * cw + 0.3) << "\" height=\"" << num(ch + 0.3)
+          << "\" fill=\"rgb(" << g << "," << g + 8 << "," << g - 10 << ")\"/>\n";
+        i += run;
       }
     }
   }
