@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "builtin_seeders.hpp"
@@ -41,6 +42,15 @@ Problem walled_in_problem() {
   return Problem{std::make_shared<const Objective>(s), SplineSpec{}};
 }
 
+// doctest runs a test case once per SUBCASE; the 50-iteration run of each seeder is shared.
+const SeedResult& cached_run(const std::string& name, const Problem& problem) {
+  static std::map<std::string, SeedResult> results;
+  auto it = results.find(name);
+  if (it == results.end())
+    it = results.emplace(name, run(name, problem, 7, Budget{50, 0, 0})).first;
+  return it->second;
+}
+
 }  // namespace
 
 TEST_CASE("seeder conformance: every built-in seeder") {
@@ -49,7 +59,7 @@ TEST_CASE("seeder conformance: every built-in seeder") {
   const Scenario& s = problem.scenario();
   for (const std::string& name : registry.names()) {
     CAPTURE(name);
-    const SeedResult r = run(name, problem, 7, Budget{50, 0, 0});
+    const SeedResult& r = cached_run(name, problem);
 
     SUBCASE("finds a feasible path on the paper scenario") {
       REQUIRE(r.found());

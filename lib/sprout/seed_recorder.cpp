@@ -33,8 +33,8 @@ std::size_t SeedResult::iterations_to_within(double tolerance) const {
   // ranked by Z), the point after its last excursion.
   const double final_best = history.back();
   std::size_t settled = history.size();
-  while (settled > 0 && std::fabs(history[settled - 1] - final_best) <=
-                            tolerance * std::fabs(final_best)) {
+  while (settled > 0 &&
+         std::fabs(history[settled - 1] - final_best) <= tolerance * std::fabs(final_best)) {
     --settled;
   }
   return settled + 1;
@@ -43,6 +43,8 @@ std::size_t SeedResult::iterations_to_within(double tolerance) const {
 SeedRecorder::SeedRecorder(const Problem& problem, const SeedRequest& request, Ranking ranking)
     : problem_(problem),
       request_(request),
+      basis_(problem.spline.control_points, problem.spline.degree,
+             problem.scenario().evaluation.samples),
       started_(std::chrono::steady_clock::now()),
       ranking_(ranking) {
   // Two candidates count as the same path when their waypoints lie, on average, closer than the
@@ -93,8 +95,10 @@ double SeedRecorder::offer_controls(const Waypoints& control_points) {
   const Scenario& s = problem_.scenario();
   Candidate c;
   c.control_points = control_points;
-  c.path = BSplineBasis(control_points.size(), problem_.spline.degree, s.evaluation.samples)
-               .evaluate(control_points);
+  c.path = control_points.size() == basis_.control_points()
+               ? basis_.evaluate(control_points)
+               : BSplineBasis(control_points.size(), problem_.spline.degree, s.evaluation.samples)
+                     .evaluate(control_points);
   c.evaluation = evaluate(c.path);
   c.iteration = iteration();
   const double z = c.evaluation.total;

@@ -3,6 +3,7 @@
 // scoring of candidate paths, the pool of the k best distinct candidates, and the history.
 #include <chrono>
 
+#include "sprout/bspline.hpp"
 #include "sprout/seeder.hpp"
 
 namespace sprout {
@@ -45,6 +46,7 @@ class SeedRecorder {
 
   const Problem& problem_;
   SeedRequest request_;
+  BSplineBasis basis_;  // SplineSpec's map to N waypoints, built once
   std::chrono::steady_clock::time_point started_;
   std::size_t iterations_ = 0, evaluations_ = 0;
   std::string stop_reason_ = "iterations";

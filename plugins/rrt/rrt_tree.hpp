@@ -1,0 +1,37 @@
+#pragma once
+// One RRT tree build (paper §IV-B's comparison planner): uniform samples in the box and altitude
+// band with a goal bias, the nearest node extended by at most one step, an edge kept only when the
+// obstacle model finds it clear, until a node reaches the target within one step or the sample
+// limit runs out. Scoring and iterations are the seeder's job (rrt_seeder.cpp), not this file's.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "plant_growth/obstacle_model.hpp"
+#include "sprout/rng.hpp"
+#include "sprout/scenario.hpp"
+#include "sprout/types.hpp"
+
+namespace sprout::rrt {
+
+struct RrtParams {
+  double step = 25.0;              // longest edge, m (the paper's step size)
+  std::size_t max_samples = 5000;  // samples drawn before a build gives up (the paper's limit)
+  double goal_bias = 0.05;         // chance that a sample is the target itself
+};
+
+struct RrtTree {
+  Waypoints nodes;                  // nodes[0] is the start; with a path, the last is the target
+  std::vector<std::size_t> parent;  // parent[i] < i for i > 0; parent[0] == 0
+  std::size_t samples = 0;          // samples drawn (each counts, whether it grew a node or not)
+  std::optional<Waypoints> path;    // start ... target along the tree, when it reached the target
+};
+
+// Deterministic given the scenario, the parameters and the generator's state. Every edge of the
+// tree, the one to the target included, passed obstacles.segment_clear, so it is at most `step`
+// long and clear node by node at the scenario's threat_step. Throws std::invalid_argument when
+// step is not positive and finite, max_samples is 0, or goal_bias is outside [0, 1].
+RrtTree build_tree(const Scenario& scenario, const plant_growth::ObstacleModel& obstacles,
+                   const RrtParams& params, Rng& rng);
+
+}  // namespace sprout::rrt

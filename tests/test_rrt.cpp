@@ -1,0 +1,183 @@
+// The RRT seeder (paper §IV-B's comparison planner): one tree build per iteration.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "plant_growth/obstacle_model.hpp"
+#include "rrt/rrt_seeder.hpp"
+#include "rrt/rrt_tree.hpp"
+#include "scenario_fixtures.hpp"
+#include "sprout/bspline.hpp"
+#include "sprout/feasibility.hpp"
+
+using namespace sprout;
+using namespace sprout::rrt;
+using plant_growth::ObstacleModel;
+
+namespace {
+
+constexpr int kSeeds = 10;
+
+// The target inside a ring of tall cylinders whose hard radii overlap (as in the conformance
+// suite): valid, but no tree can reach it.
+Scenario walled_in() {
+  nlohmann::json threats = nlohmann::json::array();
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * std::numbers::pi * i / 16;
+    threats.push_back({{"shape", "cylinder"},
+                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
+                       {"radius", 20},
+                       {"hard_radius", 30},
+                       {"danger_radius", 40}});
+  }
+  return parse_scenario(nlohmann::json{{"threats", threats}}, ".");
+}
+
+// An edge the exact model accepts: no waypoint out of the box or band, no check node in a hard
+// radius or below terrain + R_u.
+bool edge_feasible(const Scenario& s, const Vec3& a, const Vec3& b) {
+  return assess_safety(s, Waypoints{a, b}, false).feasible;
+}
+
+}  // namespace
+
+TEST_CASE("rrt: every tree edge is clear and at most one step long") {
+  const auto s = test::paper();
+  const ObstacleModel obstacles(*s, true);
+  const RrtParams params;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    CAPTURE(seed);
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const RrtTree tree = build_tree(*s, obstacles, params, rng);
+    REQUIRE(tree.nodes.size() == tree.parent.size());
+    CHECK(tree.nodes.front() == s->start);
+    CHECK(tree.samples <= params.max_samples);
+    for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
+      CAPTURE(i);
+      const Vec3& a = tree.nodes[tree.parent[i]];
+      const Vec3& b = tree.nodes[i];
+      REQUIRE(tree.parent[i] < i);
+      CHECK((b - a).norm() <= params.step + 1e-9);
+      CHECK(obstacles.segment_clear(a, b));
+      CHECK(edge_feasible(*s, a, b));
+    }
+  }
+}
+
+TEST_CASE("rrt: the raw path runs start to target along tree edges of at most one step") {
+  const auto s = test::paper();
+  const ObstacleModel obstacles(*s, true);
+  const RrtParams params;
+  int reached = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    CAPTURE(seed);
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const RrtTree tree = build_tree(*s, obstacles, params, rng);
+    if (!tree.path) continue;
+    ++reached;
+    const Waypoints& path = *tree.path;
+    REQUIRE(path.size() >= 2);
+    CHECK(path.front() == s->start);
+    CHECK(path.back() == s->target);
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      CHECK((path[i] - path[i - 1]).norm() <= params.step + 1e-9);
+      CHECK((path[i] - path[i - 1]).norm() > 0);
+      CHECK(edge_feasible(*s, path[i - 1], path[i]));
+    }
+  }
+  // 5000 samples are plenty for the paper's four spheres: every seed should get through.
+  CHECK(reached == kSeeds);
+}
+
+TEST_CASE("rrt: a walled-in target gives no path after exactly max_samples samples") {
+  const Scenario s = walled_in();
+  const ObstacleModel obstacles(s, true);
+  for (const std::size_t limit : {std::size_t{1}, std::size_t{300}, RrtParams{}.max_samples}) {
+    CAPTURE(limit);
+    RrtParams params;
+    params.max_samples = limit;
+    Rng rng(3);
+    const RrtTree tree = build_tree(s, obstacles, params, rng);
+    CHECK_FALSE(tree.path);
+    CHECK(tree.samples == limit);
+    CHECK(tree.nodes.size() <= limit + 1);
+  }
+}
+
+TEST_CASE("rrt: a target within one clear step connects without sampling") {
+  const Scenario s = test::small_scenario();  // start and target 40 m apart, no threats
+  const ObstacleModel obstacles(s, true);
+  RrtParams params;
+  params.step = 50;
+  Rng rng(1);
+  const RrtTree tree = build_tree(s, obstacles, params, rng);
+  REQUIRE(tree.path);
+  CHECK(tree.samples == 0);
+  CHECK(*tree.path == Waypoints{s.start, s.target});
+}
+
+TEST_CASE("rrt: the same generator state builds the same tree; another seed another") {
+  const auto s = test::paper();
+  const ObstacleModel obstacles(*s, true);
+  Rng a(11), b(11), c(12);
+  const RrtTree ta = build_tree(*s, obstacles, RrtParams{}, a);
+  const RrtTree tb = build_tree(*s, obstacles, RrtParams{}, b);
+  const RrtTree tc = build_tree(*s, obstacles, RrtParams{}, c);
+  CHECK(ta.nodes == tb.nodes);
+  CHECK(ta.parent == tb.parent);
+  CHECK(ta.nodes != tc.nodes);
+}
+
+TEST_CASE("rrt: one iteration is one tree build, its raw path resampled and not smoothed") {
+  const auto s = test::paper();
+  const Problem problem{std::make_shared<const Objective>(s), SplineSpec{}};
+  const SeedResult r = RrtSeeder(RrtParams{}).seed(problem, SeedRequest{5, Budget{1, 0, 0}, 5});
+  CHECK(r.iterations == 1);
+  // The seeder splits one stream per build from the request seed: rebuild the first tree by hand.
+  Rng rng(5);
+  Rng tree_rng = rng.split();
+  const RrtTree tree = build_tree(*s, ObstacleModel(*s, true), RrtParams{}, tree_rng);
+  REQUIRE(tree.path);
+  CHECK(r.evaluations == 1);
+  const Waypoints expected = resample_by_arc_length(*tree.path, s->evaluation.samples);
+  if (r.found()) {
+    CHECK(r.candidates.front().path == expected);
+  } else {
+    REQUIRE(r.best_infeasible.size() == 1);
+    CHECK(r.best_infeasible.front().path == expected);
+  }
+}
+
+TEST_CASE("rrt: parameters out of range are refused") {
+  const Scenario s = test::small_scenario();
+  const ObstacleModel obstacles(s, true);
+  Rng rng(1);
+  RrtParams p;
+  p.step = 0;
+  CHECK_THROWS_AS(build_tree(s, obstacles, p, rng), std::invalid_argument);
+  p = RrtParams{};
+  p.max_samples = 0;
+  CHECK_THROWS_AS(build_tree(s, obstacles, p, rng), std::invalid_argument);
+  p = RrtParams{};
+  p.goal_bias = 1.5;
+  CHECK_THROWS_AS(build_tree(s, obstacles, p, rng), std::invalid_argument);
+}
+
+TEST_CASE("rrt: time of one tree build on the paper scenario (reported, not asserted)") {
+  const auto s = test::paper();
+  const ObstacleModel obstacles(*s, true);
+  double ms = 0;
+  std::size_t samples = 0, nodes = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const auto t0 = std::chrono::steady_clock::now();
+    const RrtTree tree = build_tree(*s, obstacles, RrtParams{}, rng);
+    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    samples += tree.samples;
+    nodes += tree.nodes.size();
+  }
+  MESSAGE("mean per build: " << ms / kSeeds << " ms, " << samples / kSeeds << " samples, "
+                             << nodes / kSeeds << " nodes");
+}
