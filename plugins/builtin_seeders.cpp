@@ -10,9 +10,10 @@ namespace sprout {
 void register_builtin_seeders(SeederRegistry& registry) {
   registry.add(plant_growth::mspgpp_info());
   registry.add(plant_growth::pgpp_info());
+  // The paper's order of comparison (§IV-B): the rivals after the plant-growth planners.
+  registry.add(pso::pso_info());
   registry.add(gwo::gwo_info());
   registry.add(rrt::rrt_info());
-  registry.add(pso::pso_info());
 }
 
 SeederRegistry builtin_seeder_registry() {

@@ -105,18 +105,34 @@ std::string convergence_svg(const std::string& title, const std::vector<Series>&
   if (!std::isfinite(low)) low = 0, high = 1;
   if (high - low < 1e-9 * std::max(1.0, std::fabs(high)))
     high = low + std::max(1.0, std::fabs(low) * 0.01);
-  const double pad = 0.05 * (high - low);
-  low -= pad;
-  high += pad;
+  // Costs of rival planners can differ tenfold: a log axis keeps the close ones apart.
+  const bool logarithmic = low > 0 && high / low > 4;
+  auto axis = [&](double v) { return logarithmic ? std::log10(v) : v; };
+  double a_low = axis(low), a_high = axis(high);
+  const double pad = 0.05 * (a_high - a_low);
+  a_low -= pad;
+  a_high += pad;
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
   auto px = [&](double i) { return kLeft + plot_w * (length > 1 ? i / (length - 1.0) : 0.5); };
-  auto py = [&](double v) { return kTop + plot_h * (1 - (v - low) / (high - low)); };
+  auto py = [&](double v) { return kTop + plot_h * (1 - (axis(v) - a_low) / (a_high - a_low)); };
+  std::vector<double> ticks;
+  if (logarithmic) {
+    for (double decade = std::pow(10.0, std::floor(a_low)); decade <= std::pow(10.0, a_high);
+         decade *= 10) {
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double t = m * decade;
+        if (axis(t) >= a_low && axis(t) <= a_high) ticks.push_back(t);
+      }
+    }
+  } else {
+    ticks = nice_ticks(a_low, a_high, 6);
+  }
 
   std::ostringstream s;
   s << header(kWidth, kHeight, title);
   s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << plot_w << "\" height=\""
     << plot_h << "\" fill=\"none\" stroke=\"#444\"/>\n";
-  for (double t : nice_ticks(low, high, 6)) {
+  for (double t : ticks) {
     s << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << num(py(t))
       << "\" y2=\"" << num(py(t)) << "\" stroke=\"#ddd\"/>\n<text x=\"" << kLeft - 6 << "\" y=\""
       << num(py(t) + 4) << "\" text-anchor=\"end\">" << label_number(t) << "</text>\n";
@@ -128,7 +144,7 @@ std::string convergence_svg(const std::string& title, const std::vector<Series>&
   s << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kHeight - 18
     << "\" text-anchor=\"middle\">iteration</text>\n<text x=\"18\" y=\"" << kTop + plot_h / 2
     << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " << kTop + plot_h / 2
-    << ")\">best Z</text>\n";
+    << ")\">best Z" << (logarithmic ? " (log scale)" : "") << "</text>\n";
   for (std::size_t k = 0; k < series.size(); ++k) {
     std::string points;
     auto flush = [&] {
