@@ -27,6 +27,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(plugins)
+add_subdirectory(refine)
 add_subdirectory(cli)
 
 if(SPROUT_BUILD_TESTS)

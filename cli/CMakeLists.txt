@@ -1,4 +1,4 @@
 # The `sprout` command: argument parsing and output only; the algorithms live in the libraries.
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
-target_link_libraries(sprout PRIVATE sprout::core sprout::plugins CLI11::CLI11 sprout_warnings)
+target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine CLI11::CLI11 sprout_warnings)

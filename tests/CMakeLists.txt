@@ -5,7 +5,7 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB SPROUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES})
 target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins doctest::doctest GDAL::GDAL sprout_warnings)
+target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins sprout::refine doctest::doctest GDAL::GDAL sprout_warnings)
 
 # Tests may read the team's shared data beside the project; a user's clone has none, and those
 # tests then report themselves skipped (they print "SKIPPED:").

@@ -1,0 +1,19 @@
+# The refiners: the only place that includes NLopt or Ipopt headers.
+# Debian ships two NLoptConfig.cmake (C and C++ bindings); the C++ one defines NLopt::nlopt_cxx.
+find_package(NLopt CONFIG QUIET PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx
+             NO_DEFAULT_PATH)
+if(NOT TARGET NLopt::nlopt_cxx)
+  find_package(NLopt CONFIG REQUIRED)
+endif()
+if(NOT TARGET NLopt::nlopt_cxx)
+  message(FATAL_ERROR "NLopt's C++ bindings (NLopt::nlopt_cxx, Debian libnlopt-cxx-dev) not found")
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+file(GLOB SPROUT_REFINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sprout_refine ${SPROUT_REFINE_SOURCES})
+add_library(sprout::refine ALIAS sprout_refine)
+set_target_properties(sprout_refine PROPERTIES OUTPUT_NAME sprout_refine POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sprout_refine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(sprout_refine PUBLIC sprout::core
+                      PRIVATE NLopt::nlopt_cxx PkgConfig::IPOPT sprout_warnings)
