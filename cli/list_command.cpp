@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
@@ -25,10 +26,11 @@ std::string format_range(const OptionSpec& spec) {
   return s.str();
 }
 
-nlohmann::json registry_json(const SeederRegistry& registry) {
+template <class Registry>
+nlohmann::json registry_json(const Registry& registry) {
   nlohmann::json seeders = nlohmann::json::array();
   for (const auto& name : registry.names()) {
-    const SeederInfo& info = registry.info(name);
+    const auto& info = registry.info(name);
     nlohmann::json options = nlohmann::json::array();
     for (const auto& o : info.options) {
       options.push_back({{"name", o.name},
@@ -45,14 +47,14 @@ nlohmann::json registry_json(const SeederRegistry& registry) {
                        {"capabilities", info.capabilities},
                        {"options", options}});
   }
-  return {{"seeders", seeders},
-          {"cost_terms", {"length", "altitude", "threat", "maneuver"}}};
+  return seeders;
 }
 
-void print_registry(const SeederRegistry& registry) {
-  std::cout << "seeders (sprout plan --seeder NAME --set option=value):\n";
+template <class Registry>
+void print_registry(const Registry& registry, const char* heading) {
+  std::cout << heading << "\n";
   for (const auto& name : registry.names()) {
-    const SeederInfo& info = registry.info(name);
+    const auto& info = registry.info(name);
     std::cout << "\n  " << name << ": " << info.description << "\n";
     for (const auto& o : info.options) {
       std::cout << "    " << std::left << std::setw(20) << o.name << std::setw(7)
@@ -60,22 +62,31 @@ void print_registry(const SeederRegistry& registry) {
                 << o.description << "\n";
     }
   }
-  std::cout << "\ncost terms (scenario weights.<name>): length (Z1), altitude (Z2), threat (Z3), "
-               "maneuver (Z4)\n";
+  std::cout << "\n";
 }
 
 }  // namespace
 
 Command add_list_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
-  auto* command = app.add_subcommand("list", "List seeders, their options, and the cost terms");
+  auto* command = app.add_subcommand(
+      "list", "List seeders and refiners with their options, and the cost terms");
   command->add_flag("--json", *json, "Print as JSON");
   return {command, [json] {
-            const SeederRegistry registry = builtin_seeder_registry();
+            const SeederRegistry seeders = builtin_seeder_registry();
+            const RefinerRegistry refiners = builtin_refiner_registry();
             if (*json) {
-              emit_json(registry_json(registry), "");
+              emit_json({{"seeders", registry_json(seeders)},
+                         {"refiners", registry_json(refiners)},
+                         {"cost_terms", {"length", "altitude", "threat", "maneuver"}}},
+                        "");
             } else {
-              print_registry(registry);
+              print_registry(seeders, "seeders (sprout plan --seeder NAME --set option=value):");
+              print_registry(refiners,
+                             "refiners (sprout plan --refine NAME --set refine.option=value; "
+                             "none to skip):");
+              std::cout << "cost terms (scenario weights.<name>): length (Z1), altitude (Z2), "
+                           "threat (Z3), maneuver (Z4)\n";
             }
             return 0;
           }};

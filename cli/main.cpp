@@ -20,10 +20,8 @@ int main(int argc, char** argv) {
   CLI::App app{"sprout: three-dimensional UAV path planning over terrain through threat zones"};
   app.set_version_flag("--version", std::string("sprout ") + sprout::kVersion);
   const std::vector<sprout::cli::Command> commands = {
-      sprout::cli::add_validate_command(app),
-      sprout::cli::add_eval_command(app),
-      sprout::cli::add_plan_command(app),
-      sprout::cli::add_bench_command(app),
+      sprout::cli::add_validate_command(app), sprout::cli::add_eval_command(app),
+      sprout::cli::add_plan_command(app),     sprout::cli::add_bench_command(app),
       sprout::cli::add_list_command(app),
   };
   // Set after the subcommands exist, so that only the top level keeps stray words: they become

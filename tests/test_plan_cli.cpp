@@ -14,7 +14,7 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
   check_clean(r);
   CHECK(r.code == 0);
   CHECK(r.out.empty());  // the result went to the file
-  CHECK(contains(r.err, "mspgpp on 'paper' (seed 3): feasible"));
+  CHECK(contains(r.err, "mspgpp + nlopt:LD_SLSQP on 'paper' (seed 3): feasible"));
   const json j = parse_json(read_text(dir.file("result.json")));
   CHECK(j.at("status") == "feasible");
   CHECK(j.at("feasible") == true);
@@ -30,8 +30,23 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
   CHECK(j.at("timing_ms").get<double>() > 0);
   CHECK(j.at("options").at("avoidance_cone") == true);
   CHECK(std::isfinite(j.at("cost").at("total").get<double>()));
-  // The history ends at the reported cost.
-  CHECK(j.at("history").back().get<double>() == j.at("cost").at("total").get<double>());
+  // Two stages: the seeding (whose history ends at its cost) and the refinement, which never
+  // returns a path worse than the seed.
+  REQUIRE(j.at("stages").size() == 2);
+  const json& seed = j.at("stages")[0];
+  const json& refine = j.at("stages")[1];
+  CHECK(seed.at("stage") == "seed");
+  CHECK(refine.at("stage") == "refine");
+  CHECK(refine.at("method") == "nlopt:LD_SLSQP");
+  CHECK(j.at("history").back().get<double>() == seed.at("cost").get<double>());
+  CHECK(j.at("cost").at("total").get<double>() == refine.at("cost").get<double>());
+  CHECK(refine.at("cost").get<double>() <= seed.at("cost").get<double>());
+  CHECK(refine.at("candidates").size() >= 1);
+  for (const auto& c : refine.at("candidates")) {
+    CHECK(c.at("after").get<double>() <= c.at("before").get<double>());
+    CHECK_FALSE(c.at("status").get<std::string>().empty());
+  }
+  CHECK(j.at("seed_path").size() == 100);
 }
 
 TEST_CASE("plan cli: the result evaluates to the same cost with `sprout eval`") {
@@ -98,6 +113,9 @@ TEST_CASE("plan cli: bad options exit 2 naming the option, with no output file")
   check_bad_input(run_sprout(dir, "plan --candidates 0" + out), {"--candidates"});
   check_bad_input(run_sprout(dir, "plan --control-points 3 --degree 3" + out),
                   {"--control-points"});
+  check_bad_input(run_sprout(dir, "plan --refine nlopt:LD_FOO" + out), {"--refine"});
+  check_bad_input(run_sprout(dir, "plan --refine none --set refine.margin=1" + out), {"--set"});
+  check_bad_input(run_sprout(dir, "plan --set refine.nonesuch=1" + out), {"--set nonesuch"});
   check_no_output_file(dir, "r.json");
 }
 
