@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
@@ -25,6 +26,7 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   std::vector<std::string> settings;
   std::string out;
+  std::string refine = "none";
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -83,6 +85,12 @@ int run(const BenchOptions& o) {
                                        "'; give each its own \"name\"");
     }
   }
+  if (o.refine != "none") {
+    const RefinerRegistry refiners = builtin_refiner_registry();
+    config.refiner_name = o.refine == "nlopt" ? "nlopt:LD_SLSQP" : o.refine;
+    config.refiner =
+        refiners.create(config.refiner_name, refiners.default_options(config.refiner_name));
+  }
   config.runs = o.runs;
   config.budget = Budget{o.iterations, o.evaluations, 0};
   config.first_seed = o.seed;
@@ -140,6 +148,10 @@ Command add_bench_command(CLI::App& app) {
   command->add_option("--seed", o->seed, "Seed of the first run; run r uses seed + r")
       ->capture_default_str();
   command->add_option("--set", o->settings, "seeder.option=value for one seeder (repeatable)");
+  command
+      ->add_option("--refine", o->refine,
+                   "Also refine every run with this refiner (nlopt, ipopt, ...; default none)")
+      ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
   return {command, [o] { return run(*o); }};
 }

@@ -83,14 +83,21 @@ void print_summary(const PlanOptions& o, const Scenario& s, const SeedResult& r,
   if (r.found()) {
     const Evaluation& e = r.candidates.front().evaluation;
     const std::string method = refiner.empty() ? o.seeder : o.seeder + " + " + refiner;
+    char origin[160];
+    if (refiner.empty()) {
+      std::snprintf(origin, sizeof origin, "found at iteration %zu of %zu",
+                    r.candidates.front().iteration, r.iterations);
+    } else {
+      std::snprintf(origin, sizeof origin,
+                    "best seed Z %.2f; refined from the candidate of iteration %zu of %zu",
+                    seed_cost, r.candidates.front().iteration, r.iterations);
+    }
     std::snprintf(line, sizeof line,
                   "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
-                  "threat %.2f, maneuver %.3f); seed Z %.2f found at iteration %zu of %zu, %zu "
-                  "candidate(s), seeding %.3f s\n",
+                  "threat %.2f, maneuver %.3f); %s; %zu candidate(s); seeding %.3f s\n",
                   method.c_str(), s.name.c_str(), static_cast<unsigned long long>(o.seed), e.total,
                   e.term("length"), e.term("altitude"), e.term("threat"), e.term("maneuver"),
-                  seed_cost, r.candidates.front().iteration, r.iterations, r.candidates.size(),
-                  r.seconds);
+                  origin, r.candidates.size(), r.seconds);
   } else {
     std::snprintf(line, sizeof line,
                   "%s on '%s' (seed %llu): no feasible path in %zu iteration(s), %.3f s\n",

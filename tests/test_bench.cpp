@@ -104,3 +104,20 @@ TEST_CASE("bench cli: writes the table and the files, refuses bad settings") {
   check_bad_input(run_sprout(dir, "bench --seeders mspgpp --set mspgpp.stepp=3"), {"--set"});
   check_bad_input(run_sprout(dir, "bench --runs 0"), {"--runs"});
 }
+
+TEST_CASE("bench cli: --refine adds a refined row for each seeder, never worse") {
+  TempDir dir;
+  const auto out = dir.file("bench");
+  const Run r = run_sprout(dir, "bench paper --seeders mspgpp --runs 2 --iterations 5 --refine nlopt"
+                                " --out " + quoted(out.string()));
+  check_clean(r);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "| mspgpp + nlopt:LD_SLSQP |"));
+  const json j = parse_json(read_text(out / "bench.json"));
+  REQUIRE(j.at("summaries").size() == 2);
+  const json& seeded = j.at("summaries")[0];
+  const json& refined = j.at("summaries")[1];
+  CHECK(refined.at("seeder") == "mspgpp + nlopt:LD_SLSQP");
+  CHECK(refined.at("median").get<double>() <= seeded.at("median").get<double>());
+  CHECK(refined.at("best").get<double>() <= seeded.at("best").get<double>());
+}

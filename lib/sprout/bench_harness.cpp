@@ -70,6 +70,7 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
     const Problem problem{std::make_shared<const Objective>(scenario), config.spline};
     for (std::size_t k = 0; k < seeders.size(); ++k) {
       const std::size_t first = result.runs.size();
+      std::vector<BenchRun> refined_runs;
       for (std::size_t r = 0; r < config.runs; ++r) {
         if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
         const std::uint64_t seed = config.first_seed + r;
@@ -89,9 +90,30 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
         run.evaluations = s.evaluations;
         run.iterations_to_1pct = s.iterations_to_within(0.01);
         run.seconds = s.seconds;
+        if (config.refiner) {
+          BenchRun refined = run;
+          refined.seeder = config.seeders[k] + " + " + config.refiner_name;
+          if (s.found()) {
+            const RefineResult rr =
+                config.refiner->refine(problem, s.candidates, config.refine_budget);
+            refined.best = rr.candidates.front().evaluation;
+            refined.best_path = rr.candidates.front().path;
+            refined.refine_seconds = rr.seconds;
+            refined.seconds += rr.seconds;
+            for (const auto& rep : rr.reports) refined.evaluations += rep.evaluations;
+            // The history is the seeding's; the refined cost is its last word.
+            if (!refined.history.empty()) refined.history.back() = refined.best.total;
+          }
+          refined_runs.push_back(std::move(refined));
+        }
         result.runs.push_back(std::move(run));
       }
       result.summaries.push_back(summarise(result.runs, first, config.runs));
+      if (!refined_runs.empty()) {
+        const std::size_t refined_first = result.runs.size();
+        for (auto& run : refined_runs) result.runs.push_back(std::move(run));
+        result.summaries.push_back(summarise(result.runs, refined_first, config.runs));
+      }
     }
   }
   return result;

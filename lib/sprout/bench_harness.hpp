@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sprout/refiner.hpp"
 #include "sprout/seeder_registry.hpp"
 
 namespace sprout {
@@ -19,6 +20,11 @@ struct BenchConfig {
   std::uint64_t first_seed = 1;  // run r uses seed first_seed + r
   SplineSpec spline;
   std::size_t candidates = 5;
+  // When set, every seeder also appears as "<seeder> + <refiner_name>": the same seeding runs,
+  // refined, so that the table compares with and without refinement in one run.
+  std::shared_ptr<const Refiner> refiner;
+  std::string refiner_name;
+  RefineBudget refine_budget;
 };
 
 struct BenchRun {
@@ -29,7 +35,8 @@ struct BenchRun {
   Waypoints best_path;  // empty when none
   std::vector<double> history;
   std::size_t iterations = 0, evaluations = 0, iterations_to_1pct = 0;
-  double seconds = 0;
+  double seconds = 0;         // seeding, plus refinement for a refined row
+  double refine_seconds = 0;  // refinement alone
 };
 
 struct BenchSummary {
