@@ -1,8 +1,14 @@
 #include "builtin_refiners.hpp"
 
+#include "ipopt_refiner.hpp"
+#include "nlopt_refiner.hpp"
+
 namespace sprout {
 
-void register_builtin_refiners(RefinerRegistry& /*registry*/) {}
+void register_builtin_refiners(RefinerRegistry& registry) {
+  registry.add(ipopt::ipopt_info());
+  register_nlopt_refiners(registry);
+}
 
 RefinerRegistry builtin_refiner_registry() {
   RefinerRegistry registry;
