@@ -108,8 +108,10 @@ TEST_CASE("bench cli: writes the table and the files, refuses bad settings") {
 TEST_CASE("bench cli: --refine adds a refined row for each seeder, never worse") {
   TempDir dir;
   const auto out = dir.file("bench");
-  const Run r = run_sprout(dir, "bench paper --seeders mspgpp --runs 2 --iterations 5 --refine nlopt"
-                                " --out " + quoted(out.string()));
+  const Run r = run_sprout(dir,
+                           "bench paper --seeders mspgpp --runs 2 --iterations 5 --refine nlopt"
+                           " --out " +
+                               quoted(out.string()));
   check_clean(r);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "| mspgpp + nlopt:LD_SLSQP |"));

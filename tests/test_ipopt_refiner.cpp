@@ -23,32 +23,17 @@
 #include "ipopt_formulation.hpp"
 #include "ipopt_jacobian.hpp"
 #include "scenario_fixtures.hpp"
+#include "seed_fixtures.hpp"
 #include "sprout/flat_objective.hpp"
 #include "sprout/scenario_io.hpp"
 #include "test_support.hpp"
 
 using namespace sprout;
+using test::mspgpp_seeds;
+using test::paper_seeds;
+using test::Seeds;
 
 namespace {
-
-struct Seeds {
-  Problem problem;
-  std::vector<Candidate> candidates;
-};
-
-Seeds mspgpp_seeds(std::shared_ptr<const Scenario> scenario) {
-  Problem problem{std::make_shared<const Objective>(std::move(scenario)), SplineSpec{}};
-  const SeederRegistry seeders = builtin_seeder_registry();
-  SeedResult r = seeders.create("mspgpp", seeders.default_options("mspgpp"))
-                     ->seed(problem, SeedRequest{1, Budget{30, 0, 0}, 3});
-  return {problem, std::move(r.candidates)};
-}
-
-// Grown once for all the cases below.
-const Seeds& paper_seeds() {
-  static const Seeds seeds = mspgpp_seeds(test::paper());
-  return seeds;
-}
 
 RefineResult refine(const Problem& problem, const std::vector<Candidate>& seeds,
                     const RefineBudget& budget = {},

@@ -1,6 +1,8 @@
 // The RRT seeder (paper §IV-B's comparison planner): one tree build per iteration.
 #include <doctest/doctest.h>
 
+#include "seed_fixtures.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -19,21 +21,6 @@ using plant_growth::ObstacleModel;
 namespace {
 
 constexpr int kSeeds = 10;
-
-// The target inside a ring of tall cylinders whose hard radii overlap (as in the conformance
-// suite): valid, but no tree can reach it.
-Scenario walled_in() {
-  nlohmann::json threats = nlohmann::json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * std::numbers::pi * i / 16;
-    threats.push_back({{"shape", "cylinder"},
-                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                       {"radius", 20},
-                       {"hard_radius", 30},
-                       {"danger_radius", 40}});
-  }
-  return parse_scenario(nlohmann::json{{"threats", threats}}, ".");
-}
 
 // An edge the exact model accepts: no waypoint out of the box or band, no check node in a hard
 // radius or below terrain + R_u.
@@ -92,7 +79,7 @@ TEST_CASE("rrt: the raw path runs start to target along tree edges of at most on
 }
 
 TEST_CASE("rrt: a walled-in target gives no path after exactly max_samples samples") {
-  const Scenario s = walled_in();
+  const Scenario s = test::walled_in_scenario();
   const ObstacleModel obstacles(s, true);
   for (const std::size_t limit : {std::size_t{1}, std::size_t{300}, RrtParams{}.max_samples}) {
     CAPTURE(limit);

@@ -8,6 +8,7 @@
 
 #include "builtin_seeders.hpp"
 #include "scenario_fixtures.hpp"
+#include "seed_fixtures.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/seed_recorder.hpp"
 
@@ -25,20 +26,8 @@ SeedResult run(const std::string& name, const Problem& problem, std::uint64_t se
       ->seed(problem, SeedRequest{seed, budget, 5});
 }
 
-// The target sits inside a ring of tall cylinders whose hard radii overlap: valid (the target
-// itself is clear) but unreachable.
 Problem walled_in_problem() {
-  nlohmann::json threats = nlohmann::json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * std::numbers::pi * i / 16;
-    threats.push_back({{"shape", "cylinder"},
-                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                       {"radius", 20},
-                       {"hard_radius", 30},
-                       {"danger_radius", 40}});
-  }
-  nlohmann::json doc = {{"threats", threats}};
-  auto s = std::make_shared<const Scenario>(parse_scenario(doc, "."));
+  auto s = std::make_shared<const Scenario>(test::walled_in_scenario());
   return Problem{std::make_shared<const Objective>(s), SplineSpec{}};
 }
 
