@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sprout/named_options.hpp"
+#include "sprout/named_registry.hpp"
 #include "sprout/seeder.hpp"
 
 namespace sprout {
@@ -53,17 +54,12 @@ struct RefinerInfo {
   std::function<std::unique_ptr<Refiner>(const OptionValues&)> create;
 };
 
-class RefinerRegistry {
- public:
-  void add(RefinerInfo info);
-  // Throws InputError("--refine", ...) naming the known refiners.
-  const RefinerInfo& info(const std::string& name) const;
-  OptionValues default_options(const std::string& name) const;
-  std::unique_ptr<Refiner> create(const std::string& name, const OptionValues& options) const;
-  std::vector<std::string> names() const;
-
- private:
-  std::vector<RefinerInfo> refiners_;
+struct RefinerRegistryTraits {
+  static constexpr const char* option = "--refine";
+  static constexpr const char* kind = "refiner";
+  static constexpr const char* also_valid = "none, ";
 };
+// Refiners by name, filled by register_builtin_refiners() (refine/builtin_refiners.hpp).
+using RefinerRegistry = NamedRegistry<RefinerInfo, RefinerRegistryTraits>;
 
 }  // namespace sprout
