@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
 
 namespace sprout::cli {
 
@@ -19,5 +20,10 @@ Command add_eval_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_list_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_help_command(CLI::App& app);
+
+// `sprout help [COMMAND]`: prints the help and returns the exit code, or nullopt when argv is
+// not a help request. Throws InputError for an unknown command.
+std::optional<int> answer_help(CLI::App& app, int argc, char** argv);
 
 }  // namespace sprout::cli

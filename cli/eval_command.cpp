@@ -1,14 +1,16 @@
-// `sprout eval SCENARIO --path FILE`: the exact cost and safety report of a given path.
+// `sprout eval SCENARIO --path FILE`: the exact cost and safety report of a given path, and the
+// same files `plan` writes for it (CSV, figure, mission files).
 #include <iostream>
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "path_exports.hpp"
 #include "scenario_argument.hpp"
+#include "scenario_overrides.hpp"
 #include "sprout/evaluation_json.hpp"
 #include "sprout/input_error.hpp"
-#include "sprout/objective.hpp"
 #include "sprout/path_io.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/svg_figures.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -17,22 +19,50 @@ struct EvalOptions {
   std::string scenario = "paper";
   std::string path_file;
   bool straight = false;
-  std::string out;
+  std::string out, svg;
+  ScenarioOverrides overrides;
+  PathExportOptions exports;
 };
 
 int run_eval(const EvalOptions& o) {
   if (o.path_file.empty() == !o.straight) {
     throw InputError("--path", "give exactly one of --path FILE or --straight");
   }
-  auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
+  const auto scenario = load_scenario(o.scenario, o.overrides);
+  check_path_exports(o.exports, *scenario);
+  std::vector<OutputFile> outputs = o.exports.requested();
+  if (!o.out.empty() && o.out != "-") outputs.push_back({"--out", o.out, ""});
+  if (!o.svg.empty()) outputs.push_back({"--svg", o.svg, ""});
+  check_output_paths(outputs);
+
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);
   require_endpoints(*scenario, path);
-  const Objective objective(scenario);
-  nlohmann::json report = evaluation_to_json(objective.evaluate(path));
+  const auto objective = make_objective(scenario, o.overrides);
+  const Evaluation evaluation = objective->evaluate(path);
+  nlohmann::json report = evaluation_to_json(evaluation);
   report["scenario"] = scenario->name;
   report["waypoints"] = path.size();
-  emit_json(report, o.out);
+  report["weights"] = weights_json(*objective);
+  if (o.exports.wants_mission() && !evaluation.feasible) {
+    throw InputError(o.path_file.empty() ? "--straight" : "--path",
+                     "the path is not feasible, so no mission file is written: " +
+                         evaluation.safety.violations.front().message);
+  }
+  nlohmann::json mission;
+  std::vector<OutputFile> files = path_export_files(o.exports, *scenario, path, &mission);
+  if (!mission.is_null()) report["mission"] = mission;
+  if (!o.svg.empty()) {
+    files.push_back({"--svg", o.svg,
+                     top_view_svg("sprout eval: " + scenario->name, *scenario, {{"path", path}})});
+  }
+  const std::string text = report.dump(2) + "\n";
+  if (!o.out.empty() && o.out != "-") {
+    files.push_back({"--out", o.out, text});
+  } else {
+    std::cout << text;
+  }
+  write_files_atomically(files);
   return 0;  // the evaluation ran, feasible or not
 }
 
@@ -47,7 +77,10 @@ Command add_eval_command(CLI::App& app) {
                       "Path file: CSV x,y,z (header optional) or a result JSON with \"path\"");
   command->add_flag("--straight", options->straight,
                     "Evaluate the straight start-target line (evaluation.samples waypoints)");
+  add_scenario_overrides(*command, options->overrides);
   command->add_option("--out", options->out, "Write the JSON report to this file (default stdout)");
+  command->add_option("--svg", options->svg, "Write a figure of the path (SVG)");
+  add_path_export_options(*command, options->exports);
   return {command, [options] { return run_eval(*options); }};
 }
 

@@ -8,6 +8,8 @@
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "sprout/objective.hpp"
+#include "sprout/scenario_io.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -65,6 +67,29 @@ void print_registry(const Registry& registry, const char* heading) {
   std::cout << "\n";
 }
 
+// The cost terms of the paper's objective, with the built-in scenario's weights as defaults.
+nlohmann::json cost_terms_json() {
+  const Objective objective(std::make_shared<const Scenario>(resolve_scenario("paper")));
+  nlohmann::json terms = nlohmann::json::array();
+  for (const auto& t : objective.terms()) {
+    terms.push_back({{"name", t.term->name()},
+                     {"description", t.term->description()},
+                     {"default_weight", t.weight},
+                     {"min_weight", 0}});
+  }
+  return terms;
+}
+
+void print_cost_terms(const nlohmann::json& terms) {
+  std::cout << "cost terms (Z = sum of weight * term, eq. 12; scenario weights.<name>, or "
+               "--weights b1,b2,b3,b4 / --weight name=value):\n\n";
+  for (const auto& t : terms) {
+    std::cout << "  " << std::left << std::setw(10) << t.at("name").get<std::string>() << "weight "
+              << std::setw(4) << t.at("default_weight").get<double>() << " [0, inf)  "
+              << t.at("description").get<std::string>() << "\n";
+  }
+}
+
 }  // namespace
 
 Command add_list_command(CLI::App& app) {
@@ -78,15 +103,14 @@ Command add_list_command(CLI::App& app) {
             if (*json) {
               emit_json({{"seeders", registry_json(seeders)},
                          {"refiners", registry_json(refiners)},
-                         {"cost_terms", {"length", "altitude", "threat", "maneuver"}}},
+                         {"cost_terms", cost_terms_json()}},
                         "");
             } else {
               print_registry(seeders, "seeders (sprout plan --seeder NAME --set option=value):");
               print_registry(refiners,
                              "refiners (sprout plan --refine NAME --set refine.option=value; "
                              "none to skip):");
-              std::cout << "cost terms (scenario weights.<name>): length (Z1), altitude (Z2), "
-                           "threat (Z3), maneuver (Z4)\n";
+              print_cost_terms(cost_terms_json());
             }
             return 0;
           }};

@@ -22,12 +22,18 @@ int main(int argc, char** argv) {
   const std::vector<sprout::cli::Command> commands = {
       sprout::cli::add_validate_command(app), sprout::cli::add_eval_command(app),
       sprout::cli::add_plan_command(app),     sprout::cli::add_bench_command(app),
-      sprout::cli::add_list_command(app),
+      sprout::cli::add_list_command(app),     sprout::cli::add_help_command(app),
   };
   // Set after the subcommands exist, so that only the top level keeps stray words: they become
   // the "unknown command" message below instead of CLI11's "A subcommand is required".
   app.allow_extras(true);
 
+  try {
+    if (const auto code = sprout::cli::answer_help(app, argc, argv)) return *code;
+  } catch (const sprout::InputError& e) {
+    std::cerr << "sprout: error: " << e.what() << "\n";
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,33 +5,84 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <stdexcept>
+#include <set>
 
 #include "sprout/input_error.hpp"
 
 namespace sprout::cli {
+namespace {
 
-void write_file_atomically(const std::string& file, const std::string& text) {
-  const std::filesystem::path target(file);
-  std::filesystem::path temp = target;
+namespace fs = std::filesystem;
+
+fs::path temporary_for(const OutputFile& f) {
+  fs::path temp(f.path);
   temp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("--out", "cannot write '" + file + "' (does its folder exist?)");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temp);
-      throw InputError("--out", "cannot write '" + file + "' (disk full?)");
+  return temp;
+}
+
+void remove_quietly(const fs::path& file) {
+  std::error_code ignored;
+  fs::remove(file, ignored);
+}
+
+void write_temporary(const OutputFile& f, const fs::path& temp) {
+  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(f.option, "cannot write '" + f.path + "' (does its folder exist?)");
+  out << f.text;
+  out.flush();
+  if (!out) {
+    out.close();
+    remove_quietly(temp);
+    throw InputError(f.option, "cannot write '" + f.path + "' (disk full?)");
+  }
+}
+
+}  // namespace
+
+void check_output_paths(const std::vector<OutputFile>& files) {
+  std::set<fs::path> seen;
+  for (const auto& f : files) {
+    if (f.path.empty() || f.path == "-") continue;
+    const fs::path path = fs::absolute(f.path).lexically_normal();
+    if (!seen.insert(path).second) {
+      throw InputError(f.option, "'" + f.path + "' is also named by another output option");
+    }
+    const fs::path folder = path.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+      throw InputError(f.option, "cannot write '" + f.path + "': the folder '" + folder.string() +
+                                     "' does not exist");
+    }
+    if (fs::is_directory(path, ec)) {
+      throw InputError(f.option, "'" + f.path + "' is a folder, not a file");
     }
   }
-  std::error_code ec;
-  std::filesystem::rename(temp, target, ec);
-  if (ec) {
-    std::filesystem::remove(temp);
-    throw InputError("--out", "cannot write '" + file + "': " + ec.message());
+}
+
+void write_files_atomically(const std::vector<OutputFile>& files) {
+  std::vector<fs::path> temps;
+  try {
+    for (const auto& f : files) {
+      temps.push_back(temporary_for(f));
+      write_temporary(f, temps.back());
+    }
+  } catch (...) {
+    for (const auto& t : temps) remove_quietly(t);
+    throw;
   }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], files[i].path, ec);
+    if (ec) {
+      for (std::size_t j = i; j < files.size(); ++j) remove_quietly(temps[j]);
+      throw InputError(files[i].option, "cannot write '" + files[i].path + "': " + ec.message());
+    }
+  }
+}
+
+void write_file_atomically(const std::string& file, const std::string& text,
+                           const std::string& option) {
+  write_files_atomically({{option, file, text}});
 }
 
 void emit_json(const nlohmann::json& document, const std::string& file) {

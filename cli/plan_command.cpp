@@ -1,4 +1,5 @@
-// `sprout plan [SCENARIO] --seeder NAME ...`: seed candidate paths and report the best one.
+// `sprout plan [SCENARIO] --seeder NAME ...`: seed candidate paths, refine them, report the best
+// and write the files a user asked for (result JSON, CSV, figure, mission files).
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -7,11 +8,13 @@
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "path_exports.hpp"
 #include "scenario_argument.hpp"
-#include "sprout/evaluation_json.hpp"
+#include "scenario_overrides.hpp"
 #include "sprout/input_error.hpp"
-#include "sprout/result_json.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/plan_json.hpp"
+#include "sprout/planner.hpp"
+#include "sprout/svg_figures.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -27,10 +30,13 @@ struct PlanOptions {
   std::size_t control_points = 12;
   int degree = 3;
   std::vector<std::string> settings;
-  std::string out;
   std::string refine = "nlopt";
   double refine_time_limit = 0;
   std::size_t refine_evaluations = 2000;
+  ScenarioOverrides overrides;
+  std::string out, svg;
+  PathExportOptions exports;
+  bool json = false, quiet = false;
 };
 
 // "nlopt" alone is NLopt's SLSQP, the default refiner.
@@ -51,15 +57,6 @@ void split_settings(const std::vector<std::string>& settings, OptionValues& seed
   }
 }
 
-nlohmann::json stage_json(const char* stage, const std::string& method, double cost, double seconds,
-                          std::size_t evaluations) {
-  return {{"stage", stage},
-          {"method", method},
-          {"cost", finite_or_null(cost)},
-          {"timing_ms", seconds * 1000.0},
-          {"evaluations", evaluations}};
-}
-
 void check_ranges(const PlanOptions& o) {
   if (o.iterations < 1 || o.iterations > 10000000) {
     throw InputError("--iterations", "must be between 1 and 10000000");
@@ -75,36 +72,69 @@ void check_ranges(const PlanOptions& o) {
   if (!(o.time_limit >= 0) || o.time_limit > 1e6) {
     throw InputError("--time-limit", "must be between 0 (none) and 1e6 seconds");
   }
+  if (!(o.refine_time_limit >= 0) || o.refine_time_limit > 1e6) {
+    throw InputError("--refine-time-limit", "must be between 0 (none) and 1e6 seconds");
+  }
 }
 
-void print_summary(const PlanOptions& o, const Scenario& s, const SeedResult& r,
-                   const std::string& refiner, double seed_cost) {
-  char line[512];
+void print_summary(const PlanOptions& o, const Scenario& s, const PlanResult& r,
+                   const std::string& refiner) {
+  char line[640];
+  const std::string method = refiner.empty() ? o.seeder : o.seeder + " + " + refiner;
   if (r.found()) {
-    const Evaluation& e = r.candidates.front().evaluation;
-    const std::string method = refiner.empty() ? o.seeder : o.seeder + " + " + refiner;
-    char origin[160];
-    if (refiner.empty()) {
-      std::snprintf(origin, sizeof origin, "found at iteration %zu of %zu",
-                    r.candidates.front().iteration, r.iterations);
+    const Candidate& best = r.candidates.front();
+    const Evaluation& e = best.evaluation;
+    char origin[200];
+    if (!r.refinement) {
+      std::snprintf(origin, sizeof origin, "found at iteration %zu of %zu", best.iteration,
+                    r.seeding.iterations);
     } else {
       std::snprintf(origin, sizeof origin,
                     "best seed Z %.2f; refined from the candidate of iteration %zu of %zu",
-                    seed_cost, r.candidates.front().iteration, r.iterations);
+                    r.seeding.candidates.front().evaluation.total, best.iteration,
+                    r.seeding.iterations);
     }
     std::snprintf(line, sizeof line,
                   "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
-                  "threat %.2f, maneuver %.3f); %s; %zu candidate(s); seeding %.3f s\n",
+                  "threat %.2f, maneuver %.3f); %s; %zu candidate(s); %.3f s\n",
                   method.c_str(), s.name.c_str(), static_cast<unsigned long long>(o.seed), e.total,
                   e.term("length"), e.term("altitude"), e.term("threat"), e.term("maneuver"),
                   origin, r.candidates.size(), r.seconds);
   } else {
-    std::snprintf(line, sizeof line,
-                  "%s on '%s' (seed %llu): no feasible path in %zu iteration(s), %.3f s\n",
-                  o.seeder.c_str(), s.name.c_str(), static_cast<unsigned long long>(o.seed),
-                  r.iterations, r.seconds);
+    std::snprintf(line, sizeof line, "%s on '%s' (seed %llu): %s; %.3f s\n", method.c_str(),
+                  s.name.c_str(), static_cast<unsigned long long>(o.seed),
+                  r.failure_reason().c_str(), r.seconds);
   }
   std::cerr << line;
+  if (r.refine_stage.status != "ok") {
+    std::cerr << "refinement " << r.refine_stage.status << ": " << r.refine_stage.message << "\n";
+  }
+}
+
+void print_mission_summary(const nlohmann::json& m) {
+  char line[400];
+  const auto clearance = [](const nlohmann::json& v) {
+    return v.is_null() ? std::string("n/a") : std::to_string(v.get<double>()).substr(0, 6) + " m";
+  };
+  std::snprintf(line, sizeof line,
+                "mission: %zu of %zu waypoints (within %.3g m, %zu put back for safety); the "
+                "thinned legs, checked exactly: %s, threat clearance %s, terrain clearance %s\n",
+                m.at("mission_waypoints").get<std::size_t>(), m.at("waypoints").get<std::size_t>(),
+                m.at("thin_tolerance_m").get<double>(),
+                m.at("restored_for_safety").get<std::size_t>(),
+                m.at("feasible").get<bool>() ? "feasible" : "NOT feasible",
+                clearance(m.at("min_threat_clearance")).c_str(),
+                clearance(m.at("min_terrain_clearance")).c_str());
+  std::cerr << line;
+}
+
+std::string plan_figure(const Scenario& s, const PlanResult& r) {
+  std::vector<LabelledPath> paths;
+  if (r.seeding.found() && r.refinement) {
+    paths.push_back({"seed", r.seeding.candidates.front().path, true});
+  }
+  if (r.found()) paths.push_back({"path", r.candidates.front().path, false});
+  return top_view_svg("sprout plan: " + s.name, s, paths);
 }
 
 int run_plan(const PlanOptions& o) {
@@ -116,53 +146,44 @@ int run_plan(const PlanOptions& o) {
   const std::string refiner = refiner_name(o.refine);
   OptionValues refine_options = refining ? refiners.default_options(refiner) : OptionValues{};
   split_settings(o.settings, options, refining ? &refine_options : nullptr);
-  if (!(o.refine_time_limit >= 0)) throw InputError("--refine-time-limit", "must be >= 0");
-  auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
-  Problem problem{std::make_shared<const Objective>(scenario), {o.control_points, o.degree}};
-  SeedRequest request{o.seed, {o.iterations, o.evaluations, o.time_limit}, o.candidates};
-  SeedResult result = registry.create(o.seeder, options)->seed(problem, request);
+  const auto scenario = load_scenario(o.scenario, o.overrides);
+  check_path_exports(o.exports, *scenario);
+  std::vector<OutputFile> outputs = o.exports.requested();
+  if (!o.out.empty() && o.out != "-") outputs.push_back({"--out", o.out, ""});
+  if (!o.svg.empty()) outputs.push_back({"--svg", o.svg, ""});
+  check_output_paths(outputs);
 
-  nlohmann::json stages = nlohmann::json::array();
-  const double seed_cost = result.found() ? result.candidates.front().evaluation.total
-                                          : std::numeric_limits<double>::infinity();
-  stages.push_back(stage_json("seed", o.seeder, seed_cost, result.seconds, result.evaluations));
-  nlohmann::json seed_path =
-      result.found() ? points_to_json(result.candidates.front().path) : nlohmann::json(nullptr);
-  if (refining && result.found()) {
-    const RefineBudget budget{o.refine_evaluations, 0, o.refine_time_limit};
-    const RefineResult refined =
-        refiners.create(refiner, refine_options)->refine(problem, result.candidates, budget);
-    std::size_t evaluations = 0;
-    nlohmann::json reports = nlohmann::json::array();
-    for (const auto& r : refined.reports) {
-      evaluations += r.evaluations;
-      reports.push_back({{"before", finite_or_null(r.before)},
-                         {"after", finite_or_null(r.after)},
-                         {"accepted", r.accepted},
-                         {"status", r.status},
-                         {"message", r.message},
-                         {"iterations", r.iterations},
-                         {"evaluations", r.evaluations},
-                         {"timing_ms", r.seconds * 1000.0}});
-    }
-    result.candidates = refined.candidates;
-    nlohmann::json stage = stage_json("refine", refiner, result.candidates.front().evaluation.total,
-                                      refined.seconds, evaluations);
-    stage["candidates"] = reports;
-    stages.push_back(stage);
+  Problem problem{make_objective(scenario, o.overrides), {o.control_points, o.degree}};
+  const auto seeder = registry.create(o.seeder, options);
+  const auto refine = refining ? refiners.create(refiner, refine_options) : nullptr;
+  PlanRequest request;
+  request.seeding = {o.seed, {o.iterations, o.evaluations, 0}, o.candidates};
+  request.refine_budget = {o.refine_evaluations, 0, o.refine_time_limit};
+  request.time_limit = o.time_limit;
+  const PlanResult result = plan_path(problem, *seeder, refine.get(), request);
+
+  PlanLabels labels{scenario->name, o.seeder,          refining ? refiner : "none",
+                    o.seed,         options.to_json(), refine_options.to_json()};
+  nlohmann::json report = plan_result_to_json(result, labels);
+  report["weights"] = weights_json(*problem.objective);
+  std::vector<OutputFile> files;
+  if (result.found()) {
+    nlohmann::json mission;
+    files = path_export_files(o.exports, *scenario, result.candidates.front().path, &mission);
+    if (!mission.is_null()) report["mission"] = mission;
+  } else if (!o.exports.requested().empty() && !o.quiet) {
+    std::cerr << "no feasible path: the CSV and mission files were not written\n";
   }
-
-  nlohmann::json report = seed_result_to_json(result);
-  report["scenario"] = scenario->name;
-  report["seeder"] = o.seeder;
-  report["seed"] = o.seed;
-  report["options"] = options.to_json();
-  report["refiner"] = refining ? nlohmann::json(refiner) : nlohmann::json("none");
-  if (refining) report["refine_options"] = refine_options.to_json();
-  report["stages"] = stages;
-  report["seed_path"] = seed_path;
-  emit_json(report, o.out);
-  print_summary(o, *scenario, result, refining ? refiner : "", seed_cost);
+  if (!o.svg.empty()) files.push_back({"--svg", o.svg, plan_figure(*scenario, result)});
+  const std::string json_text = report.dump(2) + "\n";
+  if (!o.out.empty() && o.out != "-") files.push_back({"--out", o.out, json_text});
+  write_files_atomically(files);
+  // stdout holds the result JSON and nothing else: with --json, or when no --out names a file.
+  if (o.json || o.out.empty() || o.out == "-") std::cout << json_text;
+  if (!o.quiet) {
+    print_summary(o, *scenario, result, refining ? refiner : "");
+    if (report.contains("mission")) print_mission_summary(report["mission"]);
+  }
   return result.found() ? 0 : 1;
 }
 
@@ -170,9 +191,10 @@ int run_plan(const PlanOptions& o) {
 
 Command add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
-  auto* command = app.add_subcommand("plan", "Plan a path: seed candidates, report the best");
+  auto* command =
+      app.add_subcommand("plan", "Plan a path: seed candidates, refine, report the best");
   add_scenario_argument(*command, o->scenario);
-  command->add_option("--seeder", o->seeder, "Seeder: mspgpp or pgpp (sprout list shows all)")
+  command->add_option("--seeder", o->seeder, "Seeder: mspgpp, pgpp, pso, gwo, rrt (sprout list)")
       ->capture_default_str();
   command->add_option("--seed", o->seed, "Random seed; the same seed gives the same result")
       ->capture_default_str();
@@ -180,7 +202,10 @@ Command add_plan_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--evaluations", o->evaluations, "Budget of exact evaluations (0: none)")
       ->capture_default_str();
-  command->add_option("--time-limit", o->time_limit, "Wall-time budget in seconds (0: none)")
+  command
+      ->add_option("--time-limit", o->time_limit,
+                   "Wall-time limit of the whole plan, seconds (0: none); with refinement the "
+                   "seeder gets half, the refiner the rest")
       ->capture_default_str();
   command->add_option("--candidates", o->candidates, "Distinct candidates kept (k)")
       ->capture_default_str();
@@ -201,7 +226,12 @@ Command add_plan_command(CLI::App& app) {
       ->add_option("--refine-evaluations", o->refine_evaluations,
                    "Evaluations per refined candidate")
       ->capture_default_str();
+  add_scenario_overrides(*command, o->overrides);
   command->add_option("--out", o->out, "Write the result JSON to this file (default stdout)");
+  command->add_option("--svg", o->svg, "Write a figure of the plan (SVG)");
+  add_path_export_options(*command, o->exports);
+  command->add_flag("--json", o->json, "Print the result JSON on stdout (also with --out)");
+  command->add_flag("--quiet,-q", o->quiet, "No summary on stderr (errors are still printed)");
   return {command, [o] { return run_plan(*o); }};
 }
 

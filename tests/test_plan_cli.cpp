@@ -27,7 +27,11 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
   CHECK(j.at("iterations") == 30);
   CHECK(j.at("iterations_to_best").get<int>() >= 1);
   CHECK(j.at("evaluations").get<int>() >= 1);
-  CHECK(j.at("timing_ms").get<double>() > 0);
+  // Every clock reading is in one object, so that the rest is the same for the same seed.
+  CHECK(j.at("timing_ms").at("total").get<double>() > 0);
+  CHECK(j.at("timing_ms").at("seed").get<double>() > 0);
+  CHECK(j.at("timing_ms").at("refine_candidates").size() ==
+        j.at("stages")[1].at("candidates").size());
   CHECK(j.at("options").at("avoidance_cone") == true);
   CHECK(std::isfinite(j.at("cost").at("total").get<double>()));
   // Two stages: the seeding (whose history ends at its cost) and the refinement, which never

@@ -13,6 +13,8 @@ class CostTerm {
   virtual ~CostTerm() = default;
   // A short lower-case name; it keys the term's weight and its entry in every report.
   virtual std::string name() const = 0;
+  // One line for `sprout list`: what the term measures and which scenario fields tune it.
+  virtual std::string description() const { return {}; }
   // The exact, unweighted value of the term for a path of n >= 2 waypoints.
   virtual double value(const Scenario& scenario, const Waypoints& path) const = 0;
   // A smooth approximation of value() for gradient-based refinement. When grad is not null it has

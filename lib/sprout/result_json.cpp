@@ -44,7 +44,6 @@ nlohmann::json seed_result_to_json(const SeedResult& r) {
   out["iterations_to_best"] = r.found() ? json(r.candidates.front().iteration) : json(nullptr);
   out["iterations"] = r.iterations;
   out["evaluations"] = r.evaluations;
-  out["timing_ms"] = r.seconds * 1000.0;
   out["stop_reason"] = r.stop_reason;
   out["infeasible_offers"] = r.infeasible_offers;
   json candidates = json::array();

@@ -9,8 +9,8 @@ namespace sprout {
 
 // {"status": "feasible" | "no feasible path", "message", <evaluation_to_json of the best path>,
 //  "path", "control_points", "history", "iterations_to_best", "iterations", "evaluations",
-//  "timing_ms", "stop_reason", "infeasible_offers", "candidates": [...]}. Without any path at
-//  all, "path" is null and "message" says why.
+//  "stop_reason", "infeasible_offers", "candidates": [...]}. No timings: see plan_json.hpp. Without
+//  any path at all, "path" is null and "message" says why.
 nlohmann::json seed_result_to_json(const SeedResult& result);
 
 nlohmann::json points_to_json(const Waypoints& points);

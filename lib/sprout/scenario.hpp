@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sprout/geo_reference.hpp"
 #include "sprout/height_field.hpp"
 #include "sprout/terrain_sources.hpp"
 #include "sprout/threat.hpp"
@@ -72,6 +73,7 @@ struct Scenario {
   EvaluationSpec evaluation;
   std::vector<Threat> threats = paper_threats();  // a file without "threats" gets Table 1's
   TerrainSpec terrain_spec;
+  GeoSpec geo;  // where the local frame is on the Earth; optional (mission export needs it)
 
   // Derived when the scenario is built (build_derived); read-only afterwards.
   std::vector<ThreatZone> zones;

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sprout/geo_io.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/json_fields.hpp"
 
@@ -204,10 +205,12 @@ Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::p
   read_evaluation(f, s.evaluation);
   read_threats(f, s.threats);
   read_terrain(f, s.terrain_spec, base_dir);
+  read_geo(f, s.geo);
   f.reject_unknown();
   validate_fields(s);
   build_derived(s);
   validate(s);
+  resolve_geo(s.geo, s.terrain_spec);
   return s;
 }
 
@@ -291,6 +294,7 @@ nlohmann::json scenario_to_json(const Scenario& s) {
       j["terrain"]["origin"] = {ts.dem.origin_x, ts.dem.origin_y};
     }
   }
+  if (s.geo.source != GeoSource::none) j["geo"] = geo_to_json(s.geo);
   return j;
 }
 

@@ -8,6 +8,7 @@ namespace sprout {
 class LengthTerm final : public CostTerm {
  public:
   std::string name() const override { return "length"; }
+  std::string description() const override { return "Z1 (eq. 3): length of the path, m"; }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
 };
@@ -18,6 +19,9 @@ class AltitudeTerm final : public CostTerm {
  public:
   explicit AltitudeTerm(SurrogateOptions options = {}) : options_(options) {}
   std::string name() const override { return "altitude"; }
+  std::string description() const override {
+    return "Z2 (eqs. 4-5): altitude.cost_per_meter times the total climb and descent";
+  }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
 
@@ -30,6 +34,9 @@ class ThreatTerm final : public CostTerm {
  public:
   explicit ThreatTerm(SurrogateOptions options = {}) : options_(options) {}
   std::string name() const override { return "threat"; }
+  std::string description() const override {
+    return "Z3 (eqs. 6-8): time in danger zones plus the depth integral; threats, uav.speed";
+  }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
 
@@ -42,6 +49,9 @@ class ManeuverTerm final : public CostTerm {
  public:
   explicit ManeuverTerm(SurrogateOptions options = {}) : options_(options) {}
   std::string name() const override { return "maneuver"; }
+  std::string description() const override {
+    return "Z4 (eqs. 9-11): yaw and pitch against uav.max_*_deg; maneuver.yaw_coeff, pitch_coeff";
+  }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
 

@@ -1,0 +1,96 @@
+#include "path_exports.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sprout/input_error.hpp"
+#include "sprout/mission.hpp"
+#include "sprout/mission_formats.hpp"
+#include "sprout/path_thinning.hpp"
+
+namespace sprout::cli {
+namespace {
+
+AltitudeFrame frame_of(const std::string& name) {
+  if (name == "relative") return AltitudeFrame::relative;
+  if (name == "amsl") return AltitudeFrame::amsl;
+  throw InputError("--altitude-frame", "must be relative (above home) or amsl, got '" + name + "'");
+}
+
+nlohmann::json clearance_or_null(double metres) {
+  return std::isfinite(metres) ? nlohmann::json(metres) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::vector<OutputFile> PathExportOptions::requested() const {
+  std::vector<OutputFile> files;
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--csv", csv},
+                                     {"--plan", plan},
+                                     {"--wpl", wpl},
+                                     {"--geojson", geojson}}) {
+    if (!path.empty()) files.push_back({option, path, ""});
+  }
+  return files;
+}
+
+void add_path_export_options(CLI::App& command, PathExportOptions& o) {
+  command.add_option("--csv", o.csv, "Write the waypoints as CSV x,y,z with a header");
+  command.add_option("--plan", o.plan, "Write a QGroundControl mission (.plan); needs \"geo\"");
+  command.add_option("--wpl", o.wpl, "Write a QGC WPL 110 mission (text); needs \"geo\"");
+  command.add_option("--geojson", o.geojson, "Write a GeoJSON LineString [lon, lat, alt]");
+  command
+      .add_option("--thin", o.thin,
+                  "Mission waypoints: drop those within this many metres of the leg (0: keep all)")
+      ->capture_default_str();
+  command
+      .add_option("--altitude-frame", o.altitude_frame,
+                  "Mission altitudes: relative (above home, MAVLink frame 3) or amsl (frame 0)")
+      ->capture_default_str();
+}
+
+void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
+  frame_of(o.altitude_frame);
+  if (!(o.thin >= 0) || !std::isfinite(o.thin) || o.thin > 1e4) {
+    throw InputError("--thin", "must be a distance between 0 and 10000 m");
+  }
+  if (o.wants_mission()) make_geo_frame(scenario.geo);  // throws "geo: is required ..."
+}
+
+std::vector<OutputFile> path_export_files(const PathExportOptions& o, const Scenario& scenario,
+                                          const Waypoints& path, nlohmann::json* report) {
+  std::vector<OutputFile> files;
+  if (!o.csv.empty()) files.push_back({"--csv", o.csv, path_csv(path)});
+  if (!o.wants_mission()) return files;
+  const ThinnedPath thinned = thin_path(scenario, path, o.thin);
+  const Mission mission = make_mission(scenario, thinned.points, frame_of(o.altitude_frame));
+  if (!o.plan.empty()) files.push_back({"--plan", o.plan, qgc_plan_text(mission)});
+  if (!o.wpl.empty()) files.push_back({"--wpl", o.wpl, qgc_wpl_text(mission)});
+  if (!o.geojson.empty()) {
+    files.push_back({"--geojson", o.geojson, geojson_text(mission, scenario.name)});
+  }
+  if (report) {
+    *report = {{"waypoints", path.size()},
+               {"mission_waypoints", thinned.points.size()},
+               {"thin_tolerance_m", o.thin},
+               {"restored_for_safety", thinned.restored},
+               {"altitude_frame", o.altitude_frame},
+               {"feasible", thinned.safety.feasible},
+               {"min_threat_clearance", clearance_or_null(thinned.safety.min_threat_clearance)},
+               {"min_terrain_clearance", clearance_or_null(thinned.safety.min_terrain_clearance)},
+               {"home", {mission.home.lat_deg, mission.home.lon_deg, mission.home.alt_amsl}}};
+  }
+  return files;
+}
+
+std::string path_csv(const Waypoints& path) {
+  std::string text = "x,y,z\n";
+  char line[128];
+  for (const auto& p : path) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g\n", p.x(), p.y(), p.z());
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace sprout::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The files a path becomes, for plan and eval: --csv (x,y,z waypoints), and the mission files a
+// ground station flies, --plan (QGroundControl), --wpl (QGC WPL 110) and --geojson, from the path
+// thinned to --thin metres and checked again with the exact evaluation.
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "sprout/scenario.hpp"
+
+namespace sprout::cli {
+
+struct PathExportOptions {
+  std::string csv, plan, wpl, geojson;
+  double thin = 2.0;                        // metres
+  std::string altitude_frame = "relative";  // or "amsl"
+  bool wants_mission() const { return !plan.empty() || !wpl.empty() || !geojson.empty(); }
+  // The files asked for, without text yet (for check_output_paths).
+  std::vector<OutputFile> requested() const;
+};
+
+void add_path_export_options(CLI::App& command, PathExportOptions& options);
+
+// Refuses, before any work, what cannot be exported: a mission without the scenario's "geo",
+// an unknown --altitude-frame, a bad --thin. Throws InputError naming the option or field.
+void check_path_exports(const PathExportOptions& options, const Scenario& scenario);
+
+// The files for `path`. `report` receives the mission's summary (waypoints before and after
+// thinning, the exact check of the thinned legs) when a mission file is asked for.
+std::vector<OutputFile> path_export_files(const PathExportOptions& options,
+                                          const Scenario& scenario, const Waypoints& path,
+                                          nlohmann::json* report);
+
+// x,y,z with a header, one waypoint a line, full precision.
+std::string path_csv(const Waypoints& path);
+
+}  // namespace sprout::cli

@@ -1,0 +1,90 @@
+#include "scenario_overrides.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "sprout/input_error.hpp"
+#include "sprout/scenario_io.hpp"
+
+namespace sprout::cli {
+namespace {
+
+constexpr std::size_t kMaxSamples = 100000;  // as the scenario file's evaluation.samples
+
+double parse_weight(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value)) {
+    throw InputError(option, "'" + text + "' is not a number");
+  }
+  if (value < 0) throw InputError(option, "weights must be >= 0, got " + text);
+  return value;
+}
+
+}  // namespace
+
+void add_scenario_overrides(CLI::App& command, ScenarioOverrides& o) {
+  command.add_option("--weights", o.weights,
+                     "b1,b2,b3,b4: weights of length, altitude, threat, maneuver (eq. 12)");
+  command.add_option("--weight", o.weight,
+                     "name=value: the weight of one cost term, e.g. threat=2 (repeatable)");
+  command.add_option("--samples", o.samples, "Waypoints N of a path (default: the scenario's)");
+}
+
+std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
+                                              const ScenarioOverrides& o) {
+  Scenario s = resolve_scenario(file_or_name);
+  if (o.samples != 0) {
+    if (o.samples < 2 || o.samples > kMaxSamples) {
+      throw InputError("--samples", "must be between 2 and " + std::to_string(kMaxSamples));
+    }
+    s.evaluation.samples = o.samples;
+  }
+  return std::make_shared<const Scenario>(std::move(s));
+}
+
+std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenario,
+                                          const ScenarioOverrides& o) {
+  auto objective = std::make_shared<Objective>(std::move(scenario));
+  if (!o.weights.empty()) {
+    std::vector<std::string> parts;
+    std::stringstream text(o.weights);
+    for (std::string part; std::getline(text, part, ',');) parts.push_back(part);
+    const char* names[] = {"length", "altitude", "threat", "maneuver"};
+    if (parts.size() != 4 || o.weights.back() == ',') {
+      throw InputError("--weights",
+                       "needs 4 comma-separated numbers b1,b2,b3,b4 (length, "
+                       "altitude, threat, maneuver), got '" +
+                           o.weights + "'");
+    }
+    for (int i = 0; i < 4; ++i)
+      objective->set_weight(names[i], parse_weight(parts[i], "--weights"));
+  }
+  for (const auto& assignment : o.weight) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("--weight", "expects name=value, got '" + assignment + "'");
+    }
+    const std::string name = assignment.substr(0, eq);
+    const double value = parse_weight(assignment.substr(eq + 1), "--weight");
+    try {
+      objective->set_weight(name, value);
+    } catch (const InputError& e) {
+      throw InputError("--weight", e.problem());
+    }
+  }
+  return objective;
+}
+
+nlohmann::json weights_json(const Objective& objective) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& t : objective.terms()) j[t.term->name()] = t.weight;
+  return j;
+}
+
+}  // namespace sprout::cli

@@ -1,0 +1,36 @@
+#pragma once
+// Options that change the scenario from the command line, for plan and eval: the weights b1..b4
+// of eq. 12 (--weights 1,1,2,5 or --weight threat=2, by term name) and the number of waypoints
+// N (--samples). They override the scenario file; the result JSON records the weights used.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sprout/objective.hpp"
+
+namespace sprout::cli {
+
+struct ScenarioOverrides {
+  std::vector<std::string> weight;  // name=value, repeatable
+  std::string weights;              // b1,b2,b3,b4
+  std::size_t samples = 0;          // 0: the scenario's
+};
+
+void add_scenario_overrides(CLI::App& command, ScenarioOverrides& overrides);
+
+// The scenario named on the command line (a file or a built-in) with --samples applied.
+std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
+                                              const ScenarioOverrides& overrides);
+
+// The objective over that scenario with --weights, then --weight, applied. Throws InputError
+// naming the option for an unknown term or a bad weight.
+std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenario,
+                                          const ScenarioOverrides& overrides);
+
+// {"length": b1, ...}: the weights an objective uses, in its order.
+nlohmann::json weights_json(const Objective& objective);
+
+}  // namespace sprout::cli

@@ -1,0 +1,88 @@
+#include "sprout/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "sprout/input_error.hpp"
+
+namespace sprout {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The smaller of two limits where 0 means "none".
+double tighter(double a, double b) {
+  if (a <= 0) return b;
+  if (b <= 0) return a;
+  return std::min(a, b);
+}
+
+}  // namespace
+
+std::string PlanResult::failure_reason() const {
+  if (found()) return {};
+  if (seed_stage.status == "failed") return "no feasible path: " + seed_stage.message;
+  const std::string in = " in " + std::to_string(seeding.iterations) + " iteration(s)";
+  const Candidate* least = seeding.best_infeasible.empty() ? nullptr : &seeding.best_infeasible[0];
+  if (!least) return "no feasible path: no path reached the target" + in;
+  const auto& violations = least->evaluation.safety.violations;
+  return "no feasible path" + in + "; the least infeasible one is reported: " +
+         (violations.empty() ? std::string("its cost is not finite") : violations.front().message);
+}
+
+PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,
+                     const PlanRequest& request) {
+  if (!(request.time_limit >= 0)) throw InputError("--time-limit", "must be >= 0");
+  if (!(request.seed_time_share > 0 && request.seed_time_share <= 1)) {
+    throw InputError("seed_time_share", "must be in (0, 1]");
+  }
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult out;
+
+  SeedRequest seeding = request.seeding;
+  const double seed_share = refiner ? request.seed_time_share : 1.0;
+  seeding.budget.seconds = tighter(seeding.budget.seconds, request.time_limit * seed_share);
+  try {
+    out.seeding = seeder.seed(problem, seeding);
+  } catch (const InputError&) {
+    throw;  // a bad option or request: the user's to fix
+  } catch (const std::exception& e) {
+    out.seed_stage.status = "failed";
+    out.seed_stage.message = std::string("the seeder failed: ") + e.what();
+  }
+  out.seed_stage.seconds = seconds_since(started);
+  out.candidates = out.seeding.candidates;
+
+  if (refiner && out.found()) {
+    RefineBudget budget = request.refine_budget;
+    const double left = request.time_limit > 0 ? request.time_limit - seconds_since(started) : 0;
+    if (request.time_limit > 0 && left <= 0) {
+      out.refine_stage.status = "skipped";
+      out.refine_stage.message = "no time left for refinement within --time-limit";
+    } else {
+      if (request.time_limit > 0) {
+        budget.seconds = tighter(budget.seconds, left / static_cast<double>(out.candidates.size()));
+      }
+      const auto refine_started = std::chrono::steady_clock::now();
+      try {
+        out.refinement = refiner->refine(problem, out.candidates, budget);
+        if (!out.refinement->candidates.empty()) out.candidates = out.refinement->candidates;
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {
+        out.refine_stage.status = "failed";
+        out.refine_stage.message = std::string("the refiner failed; the seeds stand: ") + e.what();
+      }
+      out.refine_stage.seconds = seconds_since(refine_started);
+    }
+  } else if (refiner) {
+    out.refine_stage.status = "skipped";
+    out.refine_stage.message = "no feasible seed to refine";
+  }
+  out.seconds = seconds_since(started);
+  return out;
+}
+
+}  // namespace sprout
