@@ -9,6 +9,7 @@
 #include "cli_runner.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/bench_report.hpp"
+#include "svg_render.hpp"
 
 using namespace sprout;
 using namespace sprout::test;
@@ -25,16 +26,6 @@ BenchResult small_bench() {
   std::vector<OptionValues> options;
   for (const auto& s : config.seeders) options.push_back(registry.default_options(s));
   return run_bench(config, registry, options, nullptr);
-}
-
-// Renders an SVG file to PNG with rsvg-convert; true when it produced a non-empty picture.
-bool renders(const TempDir& dir, const std::string& svg_text, const std::string& name) {
-  const auto svg = dir.write(name + ".svg", svg_text);
-  const auto png = dir.file(name + ".png");
-  const std::string command =
-      "rsvg-convert " + quoted(svg.string()) + " -o " + quoted(png.string()) + " 2>/dev/null";
-  return std::system(command.c_str()) == 0 && std::filesystem::exists(png) &&
-         std::filesystem::file_size(png) > 1000;
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ struct LabelledPath {
   bool dashed = false;
 };
 
-// The x-y plane of the scenario's box: the terrain as shaded height bands (when there is one),
+// The x-y plane of the scenario's box: the terrain as shaded relief (when there is one),
 // each threat's hard radius (filled) and danger radius (outlined) at its centre, start and target,
 // and the paths, with a legend.
 std::string top_view_svg(const std::string& title, const Scenario& scenario,
