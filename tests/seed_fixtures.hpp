@@ -28,6 +28,7 @@ inline Scenario walled_in_scenario() {
 struct Seeds {
   Problem problem;
   std::vector<Candidate> candidates;
+  std::vector<double> history;  // best exact Z after each iteration
 };
 
 // MSPGPP's candidates (seed 1, 30 iterations, 3 candidates) on a scenario.
@@ -36,7 +37,7 @@ inline Seeds mspgpp_seeds(std::shared_ptr<const Scenario> scenario) {
   const SeederRegistry seeders = builtin_seeder_registry();
   SeedResult r = seeders.create("mspgpp", seeders.default_options("mspgpp"))
                      ->seed(problem, SeedRequest{1, Budget{30, 0, 0}, 3});
-  return {problem, std::move(r.candidates)};
+  return {problem, std::move(r.candidates), std::move(r.history)};
 }
 
 // Grown once per test binary: doctest reruns a test case per SUBCASE.
