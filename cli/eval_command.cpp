@@ -10,7 +10,7 @@
 #include "sprout/evaluation_json.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/path_io.hpp"
-#include "sprout/svg_figures.hpp"
+#include "sprout/plan_figure.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -53,8 +53,10 @@ int run_eval(const EvalOptions& o) {
   std::vector<OutputFile> files = path_export_files(o.exports, *scenario, path, &mission);
   if (!mission.is_null()) report["mission"] = mission;
   if (!o.svg.empty()) {
-    files.push_back({"--svg", o.svg,
-                     top_view_svg("sprout eval: " + scenario->name, *scenario, {{"path", path}})});
+    PlanFigureData figure;
+    figure.title = "sprout eval: " + scenario->name;
+    figure.path = path;
+    files.push_back({"--svg", o.svg, plan_figure_svg(*scenario, figure)});
   }
   const std::string text = report.dump(2) + "\n";
   if (!o.out.empty() && o.out != "-") {

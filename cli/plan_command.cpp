@@ -12,9 +12,9 @@
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "sprout/input_error.hpp"
+#include "sprout/plan_figure.hpp"
 #include "sprout/plan_json.hpp"
 #include "sprout/planner.hpp"
-#include "sprout/svg_figures.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -128,13 +128,20 @@ void print_mission_summary(const nlohmann::json& m) {
   std::cerr << line;
 }
 
-std::string plan_figure(const Scenario& s, const PlanResult& r) {
-  std::vector<LabelledPath> paths;
-  if (r.seeding.found() && r.refinement) {
-    paths.push_back({"seed", r.seeding.candidates.front().path, true});
+std::string plan_figure(const Scenario& s, const PlanResult& r, const std::string& method) {
+  PlanFigureData data;
+  data.title = "sprout plan: " + s.name + " (" + method + ")";
+  data.history = r.seeding.history;
+  if (r.found()) {
+    data.path = r.candidates.front().path;
+    data.path_label = method;
+    data.final_z = r.candidates.front().evaluation.total;
+  } else if (!r.seeding.best_infeasible.empty()) {
+    data.path = r.seeding.best_infeasible.front().path;
+    data.path_label = "least infeasible path (no feasible path)";
   }
-  if (r.found()) paths.push_back({"path", r.candidates.front().path, false});
-  return top_view_svg("sprout plan: " + s.name, s, paths);
+  if (r.refinement && r.seeding.found()) data.seed = r.seeding.candidates.front().path;
+  return plan_figure_svg(s, data);
 }
 
 int run_plan(const PlanOptions& o) {
@@ -174,7 +181,10 @@ int run_plan(const PlanOptions& o) {
   } else if (!o.exports.requested().empty() && !o.quiet) {
     std::cerr << "no feasible path: the CSV and mission files were not written\n";
   }
-  if (!o.svg.empty()) files.push_back({"--svg", o.svg, plan_figure(*scenario, result)});
+  if (!o.svg.empty())
+    files.push_back(
+        {"--svg", o.svg,
+         plan_figure(*scenario, result, refining ? o.seeder + " + " + refiner : o.seeder)});
   const std::string json_text = report.dump(2) + "\n";
   if (!o.out.empty() && o.out != "-") files.push_back({"--out", o.out, json_text});
   write_files_atomically(files);
