@@ -18,15 +18,15 @@ Command add_help_command(CLI::App& app) {
 
 std::optional<int> answer_help(CLI::App& app, int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) != "help") return std::nullopt;
-  if (argc == 2) {
+  if (argc == 2 || std::string(argv[2]) == "--help" || std::string(argv[2]) == "-h") {
     std::cout << app.help();
     return 0;
   }
   if (argc > 3) throw InputError("help", "takes at most one command name");
   const std::string topic = argv[2];
   for (const auto* sub : app.get_subcommands({})) {
-    if (sub->get_name() == topic && topic != "help") {
-      std::cout << sub->help();
+    if (sub->get_name() == topic) {
+      std::cout << sub->help(app.get_name());
       return 0;
     }
   }

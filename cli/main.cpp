@@ -17,7 +17,8 @@ constexpr int kInternalError = 3;
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sprout: three-dimensional UAV path planning over terrain through threat zones"};
+  CLI::App app{"sprout: three-dimensional UAV path planning over terrain through threat zones",
+               "sprout"};
   app.set_version_flag("--version", std::string("sprout ") + sprout::kVersion);
   const std::vector<sprout::cli::Command> commands = {
       sprout::cli::add_validate_command(app), sprout::cli::add_eval_command(app),

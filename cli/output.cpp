@@ -37,6 +37,21 @@ void write_temporary(const OutputFile& f, const fs::path& temp) {
   }
 }
 
+// A device or pipe (/dev/stdout, /dev/null, a FIFO) is written in place: renaming a temporary
+// file over it would replace the device itself.
+bool is_special_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  return !ec && fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status);
+}
+
+void write_in_place(const OutputFile& f) {
+  std::ofstream out(f.path, std::ios::binary);
+  out << f.text;
+  out.flush();
+  if (!out) throw InputError(f.option, "cannot write '" + f.path + "'");
+}
+
 }  // namespace
 
 void check_output_paths(const std::vector<OutputFile>& files) {
@@ -63,18 +78,26 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
   std::vector<fs::path> temps;
   try {
     for (const auto& f : files) {
-      temps.push_back(temporary_for(f));
-      write_temporary(f, temps.back());
+      temps.push_back(is_special_file(f.path) ? fs::path() : temporary_for(f));
+      if (!temps.back().empty()) write_temporary(f, temps.back());
     }
   } catch (...) {
-    for (const auto& t : temps) remove_quietly(t);
+    for (const auto& t : temps) {
+      if (!t.empty()) remove_quietly(t);
+    }
     throw;
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
+    if (temps[i].empty()) {
+      write_in_place(files[i]);
+      continue;
+    }
     std::error_code ec;
     fs::rename(temps[i], files[i].path, ec);
     if (ec) {
-      for (std::size_t j = i; j < files.size(); ++j) remove_quietly(temps[j]);
+      for (std::size_t j = i; j < files.size(); ++j) {
+        if (!temps[j].empty()) remove_quietly(temps[j]);
+      }
       throw InputError(files[i].option, "cannot write '" + files[i].path + "': " + ec.message());
     }
   }

@@ -75,7 +75,7 @@ std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenar
     try {
       objective->set_weight(name, value);
     } catch (const InputError& e) {
-      throw InputError("--weight", e.problem());
+      throw InputError("--weight", "'" + name + "': " + e.problem());
     }
   }
   return objective;

@@ -1,0 +1,86 @@
+// Every command in a ```sh block of the user docs is run as written, so that the docs stay true:
+// in a fresh folder, with examples/ read from the repository, each must exit 0 (or the code its
+// line names with "# exits N"). Commands on the team's DEM run only when ../shared is there.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "cli_runner.hpp"
+
+using namespace sprout::test;
+
+namespace {
+
+struct Example {
+  std::string command;  // the arguments after "sprout"
+  int expected = 0;
+};
+
+std::vector<Example> sh_examples(const std::filesystem::path& markdown) {
+  std::vector<Example> examples;
+  bool in_sh = false;
+  const std::regex exits("#\\s*exits\\s+(\\d+)");
+  for (const auto& line : lines_of(read_text(markdown))) {
+    if (line.rfind("```", 0) == 0) {
+      in_sh = !in_sh && line == "```sh";
+      continue;
+    }
+    std::size_t arguments = 0;
+    for (const char* prefix : {"sprout ", "build/bin/sprout "}) {
+      if (line.rfind(prefix, 0) == 0) arguments = std::string(prefix).size();
+    }
+    if (!in_sh || arguments == 0) continue;
+    Example e;
+    std::smatch m;
+    if (std::regex_search(line, m, exits)) e.expected = std::stoi(m[1]);
+    const std::size_t comment = line.find('#');
+    e.command = line.substr(arguments,
+                            comment == std::string::npos ? std::string::npos : comment - arguments);
+    examples.push_back(e);
+  }
+  return examples;
+}
+
+}  // namespace
+
+// "examples/" in a command is the repository's.
+std::string with_examples(const std::string& command) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t hit; (hit = command.find("examples/", at)) != std::string::npos; at = hit + 9) {
+    out += command.substr(at, hit - at) + SPROUT_SOURCE_DIR "/examples/";
+  }
+  return out + command.substr(at);
+}
+
+TEST_CASE("docs: every sprout command in the user docs runs as written") {
+  TempDir dir;
+  const bool have_dem = !shared_dem().empty();
+  std::size_t ran = 0;
+  for (const char* doc :
+       {"docs/cli.md", "README.md", "docs/missions.md", "docs/scenario-format.md"}) {
+    const auto path = std::filesystem::path(SPROUT_SOURCE_DIR) / doc;
+    REQUIRE(std::filesystem::exists(path));
+    for (const auto& e : sh_examples(path)) {
+      CAPTURE(doc);
+      CAPTURE(e.command);
+      if (contains(e.command, "paper-dem") && !have_dem) {
+        MESSAGE("not run without ../shared/data: " << e.command);
+        continue;
+      }
+      const std::string command = "cd " + quoted(dir.path().string()) + " && " +
+                                  quoted(SPROUT_CLI_PATH) + " " + with_examples(e.command) +
+                                  " >/dev/null 2>" + quoted(dir.file("stderr.txt").string()) +
+                                  " </dev/null";
+      const int status = std::system(command.c_str());
+      const std::string err = read_text(dir.file("stderr.txt"));
+      CAPTURE(err);
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == e.expected);
+      ++ran;
+    }
+  }
+  CHECK(ran >= 15);
+}
