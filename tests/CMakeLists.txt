@@ -35,3 +35,14 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_compile_definitions(sprout_bench_plant_growth PRIVATE
                              SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Wall-time limits, measured from outside: a separate binary that CTest runs alone (RUN_SERIAL),
+# because a timing needs the cores to itself. Not built under the sanitizers, whose slowdown is
+# not the planner's.
+if(NOT SPROUT_SANITIZE)
+  add_executable(sprout_timing_tests doctest_main.cpp timing/test_time_limits.cpp)
+  target_link_libraries(sprout_timing_tests PRIVATE sprout::core sprout::plugins sprout::refine
+                        doctest::doctest sprout_warnings)
+  doctest_discover_tests(sprout_timing_tests TEST_PREFIX "timing: "
+    PROPERTIES RUN_SERIAL TRUE LABELS timing)
+endif()

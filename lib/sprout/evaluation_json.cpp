@@ -27,6 +27,7 @@ nlohmann::json evaluation_to_json(const Evaluation& e) {
     }
     reasons.push_back(r);
   }
+  if (!e.fault.empty()) reasons.push_back({{"reason", "cost_fault"}, {"message", e.fault}});
   out["infeasible"] = reasons;
   json cost = {{"total", finite_or_null(e.total)}};
   json weights = json::object();

@@ -68,20 +68,41 @@ double Objective::weight(const std::string& name) const {
   return terms_[index_of(name)].weight;
 }
 
+namespace {
+
+// A term's exact value; a term that throws or returns NaN leaves `fault` set (the first one).
+double guarded_value(const CostTerm& term, const Scenario& scenario, const Waypoints& path,
+                     std::string& fault) {
+  double v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    v = term.value(scenario, path);
+  } catch (const std::exception& e) {
+    if (fault.empty()) fault = "cost term '" + term.name() + "' threw: " + e.what();
+    return v;
+  } catch (...) {
+    if (fault.empty()) fault = "cost term '" + term.name() + "' threw an unknown exception";
+    return v;
+  }
+  if (std::isnan(v) && fault.empty()) fault = "cost term '" + term.name() + "' returned NaN";
+  return v;
+}
+
+}  // namespace
+
 Evaluation Objective::evaluate(const Waypoints& path) const {
   require_path(path);
   Evaluation e;
   e.safety = assess_safety(*scenario_, path);
-  e.feasible = e.safety.feasible;
   double z = 0;
   for (const auto& t : terms_) {
-    const double v = t.term->value(*scenario_, path);
+    const double v = guarded_value(*t.term, *scenario_, path, e.fault);
     e.terms.push_back({t.term->name(), t.weight, v});
     z += t.weight * v;  // eq. 12
   }
-  // A zero weight never hides infeasibility (cost-model §5); a term that returns NaN makes the
-  // path unusable rather than silently cheap.
-  e.total = (e.feasible && !std::isnan(z)) ? z : std::numeric_limits<double>::infinity();
+  // A zero weight never hides infeasibility (cost-model §5); a faulty term makes the path
+  // unusable rather than silently cheap.
+  e.feasible = e.safety.feasible && e.fault.empty() && !std::isnan(z);
+  e.total = e.feasible ? z : std::numeric_limits<double>::infinity();
   return e;
 }
 
@@ -90,8 +111,9 @@ double Objective::total(const Waypoints& path) const {
   if (!assess_safety(*scenario_, path, /*with_messages=*/false).feasible)
     return std::numeric_limits<double>::infinity();
   double z = 0;
-  for (const auto& t : terms_) z += t.weight * t.term->value(*scenario_, path);
-  return std::isnan(z) ? std::numeric_limits<double>::infinity() : z;
+  std::string fault;
+  for (const auto& t : terms_) z += t.weight * guarded_value(*t.term, *scenario_, path, fault);
+  return (std::isnan(z) || !fault.empty()) ? std::numeric_limits<double>::infinity() : z;
 }
 
 double Objective::surrogate(const Waypoints& path, Waypoints* grad) const {

@@ -19,9 +19,12 @@ struct TermValue {
 // The exact evaluation of one path (cost-model §6).
 struct Evaluation {
   bool feasible = false;
-  double total = 0;                            // Z; +inf when infeasible
-  std::vector<TermValue> terms;                // every term, in the objective's order
-  SafetyReport safety;                         // violations, clearances, angles
+  double total = 0;              // Z; +inf when infeasible
+  std::vector<TermValue> terms;  // every term, in the objective's order
+  SafetyReport safety;           // violations, clearances, angles
+  // Set when a cost term threw or returned NaN: the path is then unusable (not feasible, Z
+  // infinite) rather than a crash or a silently cheap path.
+  std::string fault;
   double term(const std::string& name) const;  // unweighted value; throws when unknown
 };
 

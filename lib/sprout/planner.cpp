@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "sprout/input_error.hpp"
+#include "sprout/path_io.hpp"
 
 namespace sprout {
 namespace {
@@ -26,10 +27,15 @@ std::string PlanResult::failure_reason() const {
   if (seed_stage.status == "failed") return "no feasible path: " + seed_stage.message;
   const std::string in = " in " + std::to_string(seeding.iterations) + " iteration(s)";
   const Candidate* least = seeding.best_infeasible.empty() ? nullptr : &seeding.best_infeasible[0];
-  if (!least) return "no feasible path: no path reached the target" + in;
+  if (!least) {
+    return "no feasible path: no path reached the target" + in +
+           (straight_line_hint.empty() ? "" : "; " + straight_line_hint);
+  }
   const auto& violations = least->evaluation.safety.violations;
-  return "no feasible path" + in + "; the least infeasible one is reported: " +
-         (violations.empty() ? std::string("its cost is not finite") : violations.front().message);
+  const std::string why = !violations.empty()                ? violations.front().message
+                          : !least->evaluation.fault.empty() ? least->evaluation.fault
+                                                             : "its cost is not finite";
+  return "no feasible path" + in + "; the least infeasible one is reported: " + why;
 }
 
 PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,
@@ -54,6 +60,15 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   }
   out.seed_stage.seconds = seconds_since(started);
   out.candidates = out.seeding.candidates;
+  if (!out.found() && out.seeding.best_infeasible.empty()) {
+    const Scenario& s = problem.scenario();
+    const Evaluation line = problem.objective->evaluate(straight_path(s, s.evaluation.samples));
+    for (const auto& v : line.safety.violations) {
+      out.straight_line_hint +=
+          (out.straight_line_hint.empty() ? "the straight start-target line fails: " : "; ") +
+          v.message;
+    }
+  }
 
   if (refiner && out.found()) {
     RefineBudget budget = request.refine_budget;

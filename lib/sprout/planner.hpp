@@ -33,6 +33,9 @@ struct PlanResult {
   StageOutcome seed_stage, refine_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first
   double seconds = 0;                 // the whole plan
+  // When no path reached the target at all: why the straight start-target line fails, as a
+  // hint to what blocks the way (empty otherwise).
+  std::string straight_line_hint;
   bool found() const { return !candidates.empty(); }
   // "no feasible path..." and why, in one sentence (empty when found()).
   std::string failure_reason() const;

@@ -1,0 +1,167 @@
+// Faults inside the planning pipeline: a cost term that throws or returns NaN, a refiner or a
+// seeder that throws, a seeder that finds nothing. Each ends in a clear status, keeps the best
+// feasible path found so far, and never escapes as an exception.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <limits>
+#include <stdexcept>
+
+#include "builtin_refiners.hpp"
+#include "builtin_seeders.hpp"
+#include "seed_fixtures.hpp"
+#include "sprout/path_io.hpp"
+#include "sprout/planner.hpp"
+
+using namespace sprout;
+
+namespace {
+
+// A term worth nothing that starts failing after `healthy_calls` calls: by throwing, or by
+// returning NaN.
+class FailingTerm final : public CostTerm {
+ public:
+  enum class Mode { throws, nan };
+  FailingTerm(Mode mode, long healthy_calls) : mode_(mode), left_(healthy_calls) {}
+  long left() const { return left_.load(); }
+  std::string name() const override { return "failing"; }
+  double value(const Scenario&, const Waypoints&) const override { return next(); }
+  double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override { return next(); }
+
+ private:
+  double next() const {
+    if (left_.fetch_sub(1) > 0) return 0.0;
+    if (mode_ == Mode::throws) throw std::runtime_error("injected fault");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  Mode mode_;
+  mutable std::atomic<long> left_;
+};
+
+class ThrowingRefiner final : public Refiner {
+ public:
+  RefineResult refine(const Problem&, const std::vector<Candidate>&,
+                      const RefineBudget&) const override {
+    throw std::runtime_error("injected refiner fault");
+  }
+};
+
+class ThrowingSeeder final : public Seeder {
+ public:
+  SeedResult seed(const Problem&, const SeedRequest&) const override {
+    throw std::runtime_error("injected seeder fault");
+  }
+};
+
+Problem problem_with(std::shared_ptr<const CostTerm> term) {
+  auto objective = std::make_shared<Objective>(test::paper());
+  if (term) objective->add_term(std::move(term), 1.0);
+  return Problem{objective, SplineSpec{}};
+}
+
+PlanRequest small_request() {
+  PlanRequest r;
+  r.seeding = {1, {20, 0, 0}, 3};
+  r.refine_budget = {300, 0, 0};
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
+  const SeederRegistry seeders = builtin_seeder_registry();
+  const RefinerRegistry refiners = builtin_refiner_registry();
+  for (const auto mode : {FailingTerm::Mode::throws, FailingTerm::Mode::nan}) {
+    for (const auto& seeder_name : seeders.names()) {
+      CAPTURE(seeder_name);
+      CAPTURE(static_cast<int>(mode));
+      const auto seeder = seeders.create(seeder_name, seeders.default_options(seeder_name));
+      // How many calls the seeding makes (it is deterministic), from a healthy run.
+      auto counting = std::make_shared<FailingTerm>(mode, 1L << 40);
+      plan_path(problem_with(counting), *seeder, nullptr, small_request());
+      const long seeding_calls = (1L << 40) - counting->left();
+
+      // Failing half-way through the seeding: what was found before the fault stands.
+      PlanResult half;
+      REQUIRE_NOTHROW(
+          half = plan_path(problem_with(std::make_shared<FailingTerm>(mode, seeding_calls / 2)),
+                           *seeder, nullptr, small_request()));
+      CHECK(half.seed_stage.status == "ok");
+      for (const auto& c : half.candidates) {
+        CHECK(c.evaluation.feasible);
+        CHECK(c.evaluation.fault.empty());
+      }
+
+      // Failing from the refinement on: every refiner keeps the seeds and says why.
+      for (const char* refiner_name : {"nlopt:LD_SLSQP", "nlopt:LD_LBFGS", "ipopt"}) {
+        CAPTURE(refiner_name);
+        const auto refiner = refiners.create(refiner_name, refiners.default_options(refiner_name));
+        PlanResult r;
+        REQUIRE_NOTHROW(
+            r = plan_path(problem_with(std::make_shared<FailingTerm>(mode, seeding_calls)), *seeder,
+                          refiner.get(), small_request()));
+        CHECK(r.seed_stage.status == "ok");
+        REQUIRE(r.seeding.found());  // every built-in seeder finds one on paper in 20 iterations
+        REQUIRE(r.found());
+        CHECK(r.candidates.front().evaluation.total ==
+              r.seeding.candidates.front().evaluation.total);
+        REQUIRE(r.refinement.has_value());
+        for (const auto& report : r.refinement->reports) {
+          CHECK_FALSE(report.accepted);
+          CHECK_FALSE(report.message.empty());
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("faults: a term that is NaN from the start gives no feasible path, and says why") {
+  const SeederRegistry seeders = builtin_seeder_registry();
+  const Problem problem = problem_with(std::make_shared<FailingTerm>(FailingTerm::Mode::nan, 0));
+  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
+  const PlanResult r = plan_path(problem, *seeder, nullptr, small_request());
+  CHECK_FALSE(r.found());
+  CHECK(doctest::String(r.failure_reason().c_str()) == doctest::Contains("returned NaN"));
+  const Evaluation e = problem.objective->evaluate(straight_path(problem.scenario(), 100));
+  CHECK_FALSE(e.feasible);
+  CHECK(e.fault == "cost term 'failing' returned NaN");
+}
+
+TEST_CASE("faults: a refiner that throws leaves the seeds standing") {
+  const Problem problem = problem_with(nullptr);
+  const SeederRegistry seeders = builtin_seeder_registry();
+  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
+  const ThrowingRefiner refiner;
+  PlanResult r;
+  REQUIRE_NOTHROW(r = plan_path(problem, *seeder, &refiner, small_request()));
+  REQUIRE(r.found());
+  CHECK(r.refine_stage.status == "failed");
+  CHECK(doctest::String(r.refine_stage.message.c_str()) == doctest::Contains("injected"));
+  CHECK(r.candidates.front().evaluation.total == r.seeding.candidates.front().evaluation.total);
+}
+
+TEST_CASE("faults: a seeder that throws, and one that finds nothing, end with a reason") {
+  const Problem problem = problem_with(nullptr);
+  const ThrowingSeeder throwing;
+  PlanResult r;
+  REQUIRE_NOTHROW(r = plan_path(problem, throwing, nullptr, small_request()));
+  CHECK_FALSE(r.found());
+  CHECK(r.seed_stage.status == "failed");
+  CHECK(doctest::String(r.failure_reason().c_str()) == doctest::Contains("injected seeder"));
+
+  const SeederRegistry seeders = builtin_seeder_registry();
+  const Problem walled{std::make_shared<const Objective>(
+                           std::make_shared<const Scenario>(test::walled_in_scenario())),
+                       SplineSpec{}};
+  const RefinerRegistry refiners = builtin_refiner_registry();
+  const auto refiner =
+      refiners.create("nlopt:LD_SLSQP", refiners.default_options("nlopt:LD_SLSQP"));
+  for (const auto& name : seeders.names()) {
+    CAPTURE(name);
+    const auto seeder = seeders.create(name, seeders.default_options(name));
+    const PlanResult none = plan_path(walled, *seeder, refiner.get(), small_request());
+    CHECK_FALSE(none.found());
+    CHECK(none.refine_stage.status == "skipped");
+    CHECK(doctest::String(none.failure_reason().c_str()) == doctest::Contains("no feasible path"));
+  }
+}
