@@ -29,11 +29,7 @@ int run_eval(const EvalOptions& o) {
     throw InputError("--path", "give exactly one of --path FILE or --straight");
   }
   const auto scenario = load_scenario(o.scenario, o.overrides);
-  check_path_exports(o.exports, *scenario);
-  std::vector<OutputFile> outputs = o.exports.requested();
-  if (!o.out.empty() && o.out != "-") outputs.push_back({"--out", o.out, ""});
-  if (!o.svg.empty()) outputs.push_back({"--svg", o.svg, ""});
-  check_output_paths(outputs);
+  check_outputs(o.exports, *scenario, o.out, o.svg);
 
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);

@@ -57,6 +57,15 @@ void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
   if (o.wants_mission()) make_geo_frame(scenario.geo);  // throws "geo: is required ..."
 }
 
+void check_outputs(const PathExportOptions& o, const Scenario& scenario, const std::string& out,
+                   const std::string& svg) {
+  check_path_exports(o, scenario);
+  std::vector<OutputFile> outputs = o.requested();
+  if (!out.empty() && out != "-") outputs.push_back({"--out", out, ""});
+  if (!svg.empty()) outputs.push_back({"--svg", svg, ""});
+  check_output_paths(outputs);
+}
+
 std::vector<OutputFile> path_export_files(const PathExportOptions& o, const Scenario& scenario,
                                           const Waypoints& path, nlohmann::json* report) {
   std::vector<OutputFile> files;

@@ -154,11 +154,7 @@ int run_plan(const PlanOptions& o) {
   OptionValues refine_options = refining ? refiners.default_options(refiner) : OptionValues{};
   split_settings(o.settings, options, refining ? &refine_options : nullptr);
   const auto scenario = load_scenario(o.scenario, o.overrides);
-  check_path_exports(o.exports, *scenario);
-  std::vector<OutputFile> outputs = o.exports.requested();
-  if (!o.out.empty() && o.out != "-") outputs.push_back({"--out", o.out, ""});
-  if (!o.svg.empty()) outputs.push_back({"--svg", o.svg, ""});
-  check_output_paths(outputs);
+  check_outputs(o.exports, *scenario, o.out, o.svg);
 
   Problem problem{make_objective(scenario, o.overrides), {o.control_points, o.degree}};
   const auto seeder = registry.create(o.seeder, options);
