@@ -20,6 +20,13 @@ doctest_discover_tests(sprout_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
+# With pagmo2: the pagmo:* seeders join the seeder conformance suite, and the plugin's own suites
+# are one more binary (tests/pagmo/).
+if(TARGET sprout::pagmo)
+  target_link_libraries(sprout_tests PRIVATE sprout::pagmo)
+  add_subdirectory(pagmo)
+endif()
+
 # Benchmark programs (not run by CTest: speed is measured, not asserted). See docs/benchmarks.md.
 if(SPROUT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,0 +1,25 @@
+# sprout::pagmo: sprout's path problem as a pagmo2 problem, MSPGPP as a pagmo2 algorithm, pagmo2's
+# algorithms as sprout seeders, and Pareto fronts (docs/pagmo.md). Optional: built only when pagmo
+# 2.18 or later is found (Debian: libpagmo-dev); everything else builds without it. The only
+# target that includes pagmo's headers; whoever links it gets SPROUT_HAVE_PAGMO defined.
+find_package(pagmo 2.18 CONFIG QUIET)
+if(NOT pagmo_FOUND)
+  message(STATUS "sprout: pagmo2 >= 2.18 not found (Debian: libpagmo-dev); building without "
+                 "sprout::pagmo, the pagmo:* seeders and 'sprout pareto'")
+  return()
+endif()
+message(STATUS "sprout: pagmo2 ${pagmo_VERSION} found; building sprout::pagmo")
+
+file(GLOB SPROUT_PAGMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sprout_pagmo ${SPROUT_PAGMO_SOURCES})
+add_library(sprout::pagmo ALIAS sprout_pagmo)
+set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_INDEPENDENT_CODE ON)
+# Its headers are included as "pagmo/<file>.hpp" through sprout::plugins' include directory
+# (plugins/), like the other seeders'. That directory is searched before pagmo's own
+# <pagmo/...>, so no file here may share a name with one of pagmo's headers (problem.hpp,
+# algorithm.hpp, types.hpp, io.hpp, rng.hpp, ...).
+target_compile_definitions(sprout_pagmo PUBLIC SPROUT_HAVE_PAGMO)
+# pagmo's and Boost's headers are system headers (an imported target's include directories are
+# SYSTEM), so -Werror applies to sprout's code only.
+target_link_libraries(sprout_pagmo PUBLIC sprout::core sprout::plugins sprout::refine Pagmo::pagmo
+                      PRIVATE sprout_warnings)

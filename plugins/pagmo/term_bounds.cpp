@@ -1,0 +1,63 @@
+#include "pagmo/term_bounds.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sprout::pagmo_plugin {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+double bound_of(const std::string& term, const Scenario& s) {
+  const double segments = static_cast<double>(s.evaluation.samples) - 1.0;
+  const double length_max = segments * (s.bounds.max - s.bounds.min).norm();
+  if (term == "length") return length_max;
+  if (term == "altitude") {
+    return s.altitude.cost_per_meter * segments * (s.bounds.max.z() - s.bounds.min.z());
+  }
+  if (term == "threat") {
+    double per_metre = 0;
+    for (const auto& z : s.zones) per_metre += 1.0 / s.uav.speed + z.radii.danger;
+    return length_max * per_metre;
+  }
+  if (term == "maneuver") {
+    const double yaw = s.maneuver.yaw_coeff * std::numbers::pi / (s.uav.max_yaw_deg * kDegree);
+    const double pitch =
+        s.maneuver.pitch_coeff * (std::numbers::pi / 2) / (s.uav.max_pitch_deg * kDegree);
+    return (segments - 1.0) * yaw + segments * pitch;
+  }
+  throw std::invalid_argument("pagmo problem: no bound is known for the cost term '" + term +
+                              "'; give one bound per term (ProblemOptions::term_bounds)");
+}
+
+}  // namespace
+
+std::vector<double> feasible_term_bounds(const Objective& objective,
+                                         const std::vector<double>& given) {
+  const auto& terms = objective.terms();
+  if (!given.empty()) {
+    if (given.size() != terms.size()) {
+      throw std::invalid_argument("pagmo problem: term_bounds needs one bound per cost term");
+    }
+    for (double b : given) {
+      if (!std::isfinite(b) || b < 0) {
+        throw std::invalid_argument("pagmo problem: term bounds must be finite and >= 0");
+      }
+    }
+    return given;
+  }
+  std::vector<double> bounds;
+  for (const auto& t : terms) bounds.push_back(bound_of(t.term->name(), objective.scenario()));
+  return bounds;
+}
+
+double feasible_total_bound(const Objective& objective, const std::vector<double>& term_bounds) {
+  double total = 0;
+  for (std::size_t i = 0; i < term_bounds.size(); ++i) {
+    total += objective.terms()[i].weight * term_bounds[i];
+  }
+  return total;
+}
+
+}  // namespace sprout::pagmo_plugin
