@@ -2,3 +2,6 @@
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
 target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine CLI11::CLI11 sprout_warnings)
+if(TARGET sprout::pagmo)
+  target_link_libraries(sprout PRIVATE sprout::pagmo)  # pagmo:* seeders, `sprout pareto`
+endif()

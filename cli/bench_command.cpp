@@ -10,6 +10,7 @@
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "seeder_setup.hpp"
 #include "sprout/bench_report.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario_io.hpp"
@@ -70,9 +71,10 @@ int run(const BenchOptions& o) {
   if (o.iterations < 1 || o.iterations > 10000000) {
     throw InputError("--iterations", "must be between 1 and 10000000");
   }
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = cli_seeder_registry();
   BenchConfig config;
-  config.seeders = o.seeders.empty() ? registry.names() : split_list(o.seeders);
+  // By default sprout's own seeders; pagmo's are named (pagmo:cmaes, ...).
+  config.seeders = o.seeders.empty() ? builtin_seeder_registry().names() : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
   std::vector<OptionValues> options;
   for (const auto& name : config.seeders) options.push_back(registry.default_options(name));
@@ -139,7 +141,8 @@ Command add_bench_command(CLI::App& app) {
       "bench", "Compare seeders over many seeds: the paper's Table 5, CSV, JSON and figures");
   command->add_option("scenarios", o->scenarios,
                       "Scenario files or built-in names (default paper)");
-  command->add_option("--seeders", o->seeders, "Comma-separated seeders (default: all)");
+  command->add_option("--seeders", o->seeders,
+                      "Comma-separated seeders (default: sprout's own; pagmo:* by name)");
   command->add_option("--runs", o->runs, "Seeds per seeder and scenario")->capture_default_str();
   command->add_option("--iterations", o->iterations, "Iteration budget of every run (paper: 50)")
       ->capture_default_str();

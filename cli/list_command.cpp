@@ -8,6 +8,7 @@
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "seeder_setup.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -73,7 +74,7 @@ Command add_list_command(CLI::App& app) {
       "list", "List seeders and refiners with their options, and the cost terms");
   command->add_flag("--json", *json, "Print as JSON");
   return {command, [json] {
-            const SeederRegistry seeders = builtin_seeder_registry();
+            const SeederRegistry seeders = cli_seeder_registry();
             const RefinerRegistry refiners = builtin_refiner_registry();
             if (*json) {
               emit_json({{"seeders", registry_json(seeders)},

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
+#include "seeder_setup.hpp"
 #include "sprout/evaluation_json.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/result_json.hpp"
@@ -109,7 +110,7 @@ void print_summary(const PlanOptions& o, const Scenario& s, const SeedResult& r,
 
 int run_plan(const PlanOptions& o) {
   check_ranges(o);
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = cli_seeder_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   OptionValues options = registry.default_options(o.seeder);
   const bool refining = o.refine != "none";

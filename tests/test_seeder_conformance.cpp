@@ -1,12 +1,13 @@
 // The conformance suite every seeder of the built-in registry must pass (issue: seeder interface).
-// A seeder added to register_builtin_seeders() is tested here without further work.
+// A seeder added to register_builtin_seeders() is tested here without further work, and so is
+// every pagmo:* seeder when sprout is built with pagmo2 (conformance_registry.hpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <map>
 #include <numbers>
 
-#include "builtin_seeders.hpp"
+#include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
 #include "sprout/input_error.hpp"
@@ -21,7 +22,7 @@ Problem paper_problem() {
 }
 
 SeedResult run(const std::string& name, const Problem& problem, std::uint64_t seed, Budget budget) {
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = test::conformance_registry();
   return registry.create(name, registry.default_options(name))
       ->seed(problem, SeedRequest{seed, budget, 5});
 }
@@ -43,7 +44,7 @@ const SeedResult& cached_run(const std::string& name, const Problem& problem) {
 }  // namespace
 
 TEST_CASE("seeder conformance: every built-in seeder") {
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = test::conformance_registry();
   const Problem problem = paper_problem();
   const Scenario& s = problem.scenario();
   for (const std::string& name : registry.names()) {
@@ -111,7 +112,7 @@ TEST_CASE("seeder conformance: every built-in seeder") {
 }
 
 TEST_CASE("seeder conformance: a walled-in target gives no path, not an exception") {
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = test::conformance_registry();
   const Problem problem = walled_in_problem();
   for (const std::string& name : registry.names()) {
     CAPTURE(name);
@@ -123,7 +124,7 @@ TEST_CASE("seeder conformance: a walled-in target gives no path, not an exceptio
 }
 
 TEST_CASE("seeder registry: unknown names and options are clear errors") {
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = test::conformance_registry();
   CHECK_THROWS_WITH_AS(registry.info("mspgp"), doctest::Contains("did you mean 'mspgpp'"),
                        InputError);
   OptionValues o = registry.default_options("mspgpp");

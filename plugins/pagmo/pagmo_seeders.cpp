@@ -1,0 +1,39 @@
+#include "pagmo/pagmo_seeders.hpp"
+
+#include <memory>
+
+#include "pagmo/algorithm_catalogue.hpp"
+#include "pagmo/pagmo_seeder.hpp"
+
+namespace sprout::pagmo_plugin {
+namespace {
+
+// Every pagmo seeder's options: the population and its start, then the algorithm's own.
+std::vector<OptionSpec> seeder_options(const AlgorithmEntry& entry) {
+  std::vector<OptionSpec> options = {
+      {"population",
+       "individuals; iteration 1 scores them all, each later one is a generation of the "
+       "algorithm",
+       OptionKind::integer, 20, static_cast<double>(entry.min_population), 100000},
+      {"uniform_init",
+       "start from pagmo's uniform draw over the box instead of sprout's smooth detours",
+       OptionKind::boolean, 0, 0, 1},
+  };
+  options.insert(options.end(), entry.options.begin(), entry.options.end());
+  return options;
+}
+
+}  // namespace
+
+void register_pagmo_seeders(SeederRegistry& registry) {
+  for (const AlgorithmEntry& entry : algorithm_catalogue()) {
+    std::vector<std::string> capabilities = {"multi_candidate", "stochastic", "pagmo"};
+    if (entry.form == Form::constrained) capabilities.push_back("constraints");
+    registry.add({"pagmo:" + entry.name, entry.description, capabilities, seeder_options(entry),
+                  [&entry](const OptionValues& options) -> std::unique_ptr<Seeder> {
+                    return std::make_unique<PagmoSeeder>(entry, options);
+                  }});
+  }
+}
+
+}  // namespace sprout::pagmo_plugin
