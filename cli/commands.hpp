@@ -19,5 +19,6 @@ Command add_eval_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_list_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_pareto_command(CLI::App& app);  // pareto_command.cpp; needs pagmo2
 
 }  // namespace sprout::cli

@@ -1,0 +1,194 @@
+// `sprout pareto [SCENARIO] --algorithm nsga2|moead --population P --generations G --out DIR`:
+// the Pareto front of (length, altitude, threat, maneuver) over feasible paths, by pagmo2's
+// NSGA-II or MOEA/D (docs/pagmo.md). Needs sprout built with pagmo2 (SPROUT_HAVE_PAGMO).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "output.hpp"
+#include "scenario_argument.hpp"
+#include "sprout/input_error.hpp"
+#include "sprout/scenario_io.hpp"
+#ifdef SPROUT_HAVE_PAGMO
+#include "pagmo/pareto_front.hpp"
+#include "pagmo/pareto_report.hpp"
+#endif
+
+namespace sprout::cli {
+namespace {
+
+struct ParetoOptions {
+  std::string scenario = "paper";
+  std::string algorithm = "nsga2";
+  std::size_t population = 64;
+  std::size_t generations = 100;
+  std::uint64_t seed = 1;
+  std::size_t control_points = 12;
+  int degree = 3;
+  std::string weights;
+  bool uniform_init = false;
+  std::string out;
+};
+
+#ifdef SPROUT_HAVE_PAGMO
+
+void check_options(const ParetoOptions& o) {
+  if (o.out.empty()) throw InputError("--out", "a folder for the front's files is required");
+  if (o.degree < 1 || o.degree > 7) throw InputError("--degree", "must be between 1 and 7");
+  if (o.control_points < std::max<std::size_t>(3, static_cast<std::size_t>(o.degree) + 1) ||
+      o.control_points > 1000) {
+    throw InputError("--control-points", "must be between max(3, degree + 1) and 1000");
+  }
+  // The folder is made only once the front exists; refuse now what could not be written then.
+  namespace fs = std::filesystem;
+  fs::path dir = fs::absolute(o.out);
+  if (fs::exists(dir) && !fs::is_directory(dir)) {
+    throw InputError("--out", "'" + o.out + "' exists and is not a folder");
+  }
+  while (!fs::exists(dir)) dir = dir.parent_path();
+  if (!fs::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0) {
+    throw InputError("--out", "cannot create or write in '" + o.out + "'");
+  }
+}
+
+// "1,1,1,1": one finite weight >= 0 per objective, not all zero; empty: the scenario's.
+std::vector<double> parse_weights(const std::string& text, const std::vector<double>& scenario) {
+  if (text.empty()) return scenario;
+  std::vector<double> w;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v) || v < 0) {
+      throw InputError("--weights", "'" + item + "' is not a finite number >= 0");
+    }
+    w.push_back(v);
+  }
+  if (w.size() != scenario.size()) {
+    throw InputError("--weights", "needs " + std::to_string(scenario.size()) +
+                                      " comma-separated weights (length, altitude, threat, "
+                                      "maneuver), got " +
+                                      std::to_string(w.size()));
+  }
+  bool any = false;
+  for (double v : w) any = any || v > 0;
+  if (!any) throw InputError("--weights", "at least one weight must be > 0");
+  return w;
+}
+
+int run_pareto(const ParetoOptions& o) {
+  check_options(o);
+  pagmo_plugin::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
+                                      o.uniform_init};
+  pagmo_plugin::check_pareto_request(request);
+  auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
+  const Problem problem{std::make_shared<const Objective>(scenario), {o.control_points, o.degree}};
+  std::vector<double> scenario_weights;
+  for (const auto& t : problem.objective->terms()) scenario_weights.push_back(t.weight);
+  const std::vector<double> weights = parse_weights(o.weights, scenario_weights);
+
+  const pagmo_plugin::ParetoResult result = pagmo_plugin::pareto_front(problem, request);
+
+  // Every file is rendered before the first is written; each is written whole or not at all.
+  nlohmann::json doc = pagmo_plugin::pareto_json(result, weights);
+  doc["scenario"] = scenario->name;
+  doc["algorithm"] = o.algorithm;
+  doc["seed"] = o.seed;
+  doc["generations"] = o.generations;
+  doc["status"] = result.front.empty() ? "no feasible member" : "front";
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"front.json", doc.dump(1) + "\n"},
+      {"front.csv", pagmo_plugin::pareto_members_csv(result, weights)},
+      {"front-paths.csv", pagmo_plugin::pareto_paths_csv(result)},
+  };
+  if (!result.front.empty()) {
+    const std::string title = o.algorithm + " front on '" + scenario->name + "' (" +
+                              std::to_string(result.front.size()) + " members)";
+    files.emplace_back("pareto.svg", pagmo_plugin::pareto_scatter_svg(result, weights, title));
+    files.emplace_back("front-top-view.svg",
+                       pagmo_plugin::pareto_top_view_svg(result, weights, *scenario));
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw InputError("--out", "cannot create folder '" + o.out + "': " + ec.message());
+  for (const auto& [name, text] : files) {
+    write_file_atomically((std::filesystem::path(o.out) / name).string(), text);
+  }
+
+  char line[512];
+  if (result.front.empty()) {
+    std::snprintf(line, sizeof line,
+                  "%s on '%s' (seed %llu): no feasible member in the final population of %zu; "
+                  "%zu evaluations, %.2f s; wrote front.json and the CSVs to %s\n",
+                  o.algorithm.c_str(), scenario->name.c_str(),
+                  static_cast<unsigned long long>(o.seed), result.population, result.evaluations,
+                  result.seconds, o.out.c_str());
+  } else {
+    const auto& best = result.front[pagmo_plugin::weighted_optimum(result, weights)];
+    std::snprintf(line, sizeof line,
+                  "%s on '%s' (seed %llu): %zu front members (%zu of %zu feasible); weighted-sum "
+                  "optimum Z = %.2f (length %.1f m, altitude %.2f, threat %.2f, maneuver %.3f); "
+                  "%zu evaluations, %.2f s; wrote %zu files to %s\n",
+                  o.algorithm.c_str(), scenario->name.c_str(),
+                  static_cast<unsigned long long>(o.seed), result.front.size(),
+                  result.feasible_in_population, result.population, best.evaluation.total,
+                  best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
+                  result.evaluations, result.seconds, files.size(), o.out.c_str());
+  }
+  std::cerr << line;
+  return result.front.empty() ? 1 : 0;
+}
+
+#else
+
+int run_pareto(const ParetoOptions&) {
+  throw InputError("pareto",
+                   "this sprout was built without pagmo2 (Debian: libpagmo-dev); "
+                   "install it and rebuild");
+}
+
+#endif
+
+}  // namespace
+
+Command add_pareto_command(CLI::App& app) {
+  auto o = std::make_shared<ParetoOptions>();
+  auto* command = app.add_subcommand(
+      "pareto",
+      "Pareto front of length, altitude, threat and maneuver over feasible paths "
+      "(pagmo2's NSGA-II or MOEA/D): CSV, JSON and SVG figures");
+  add_scenario_argument(*command, o->scenario);
+  command->add_option("--algorithm", o->algorithm, "nsga2 or moead")->capture_default_str();
+  command
+      ->add_option("--population", o->population,
+                   "Individuals (at least 8; NSGA-II: a multiple of 4)")
+      ->capture_default_str();
+  command->add_option("--generations", o->generations, "Generations; each evaluates a population")
+      ->capture_default_str();
+  command->add_option("--seed", o->seed, "Random seed; the same seed gives the same front")
+      ->capture_default_str();
+  command->add_option("--control-points", o->control_points, "B-spline control points per path")
+      ->capture_default_str();
+  command->add_option("--degree", o->degree, "B-spline degree")->capture_default_str();
+  command->add_option("--weights", o->weights,
+                      "b1,b2,b3,b4 that mark the weighted-sum optimum (default: the scenario's)");
+  command->add_flag("--uniform-init", o->uniform_init,
+                    "Start from pagmo's uniform draw instead of sprout's smooth detours");
+  command->add_option("--out", o->out,
+                      "Folder for front.json, front.csv, front-paths.csv, pareto.svg and "
+                      "front-top-view.svg (required)");
+  return {command, [o] { return run_pareto(*o); }};
+}
+
+}  // namespace sprout::cli

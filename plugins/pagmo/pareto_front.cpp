@@ -1,0 +1,127 @@
+#include "pagmo/pareto_front.hpp"
+
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/utils/multi_objective.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "pagmo/initial_population.hpp"
+#include "pagmo/path_problem.hpp"
+#include "sprout/input_error.hpp"
+
+namespace sprout::pagmo_plugin {
+namespace {
+
+constexpr std::size_t kMaxGenerations = 1000000;
+constexpr std::size_t kMaxPopulation = 100000;
+
+pagmo::algorithm make_algorithm(const ParetoRequest& r) {
+  const unsigned seed = pagmo_seed(r.seed, 1);
+  const auto gen = static_cast<unsigned>(r.generations);
+  if (r.algorithm == "nsga2") {
+    // pagmo's defaults (crossover 0.95, eta_c 10, mutation 0.01, eta_m 50).
+    return pagmo::algorithm(pagmo::nsga2(gen, 0.95, 10., 0.01, 50., seed));
+  }
+  // MOEA/D-DE with weights from a low-discrepancy sequence: the "grid" default fits only
+  // population sizes of the form C(H + 3, 3) for four objectives.
+  const auto neighbours = std::min<pagmo::population::size_type>(20, r.population - 1);
+  return pagmo::algorithm(pagmo::moead(gen, "low discrepancy", "tchebycheff", neighbours, 1.0, 0.5,
+                                       20., 0.9, 2, true, seed));
+}
+
+bool same_objectives(const std::vector<double>& a, const std::vector<double>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::fabs(a[i] - b[i]) > 1e-9 * std::max(1.0, std::fabs(a[i]))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void check_pareto_request(const ParetoRequest& r) {
+  if (r.algorithm != "nsga2" && r.algorithm != "moead") {
+    throw InputError("--algorithm", "must be nsga2 or moead, not '" + r.algorithm + "'");
+  }
+  if (r.population < 8 || r.population > kMaxPopulation) {
+    throw InputError("--population", "must be between 8 and 100000");
+  }
+  if (r.algorithm == "nsga2" && r.population % 4 != 0) {
+    throw InputError("--population", "NSGA-II needs a multiple of 4");
+  }
+  if (r.generations < 1 || r.generations > kMaxGenerations) {
+    throw InputError("--generations", "must be between 1 and 1000000");
+  }
+}
+
+ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request) {
+  check_pareto_request(request);
+  const auto started = std::chrono::steady_clock::now();
+  const PathProblem udp(problem, Form::multi_objective_penalty);
+  const pagmo::problem prob{udp};
+  pagmo::population pop =
+      initial_population(prob, udp, request.population,
+                         request.uniform_init ? Start::uniform : Start::detours, request.seed);
+  pop = make_algorithm(request).evolve(pop);
+
+  ParetoResult result;
+  for (const auto& t : problem.objective->terms()) {
+    result.objective_names.push_back(t.term->name());
+    result.weights.push_back(t.weight);
+  }
+  result.evaluations = pop.get_problem().get_fevals();
+  result.population = pop.size();
+
+  // The feasible members, judged by the exact model, then their non-dominated set.
+  std::vector<ParetoMember> feasible;
+  for (const auto& x : pop.get_x()) {
+    ParetoMember m;
+    m.control_points = udp.control_points(x);
+    m.path = udp.model().path(x.data());
+    m.evaluation = problem.objective->evaluate(m.path);
+    if (!m.evaluation.feasible) continue;
+    for (const auto& t : m.evaluation.terms) m.objectives.push_back(t.value);
+    feasible.push_back(std::move(m));
+  }
+  result.feasible_in_population = feasible.size();
+  for (std::size_t i = 0; i < feasible.size(); ++i) {
+    bool keep = true;
+    for (std::size_t j = 0; j < feasible.size() && keep; ++j) {
+      if (j == i) continue;
+      if (pagmo::pareto_dominance(feasible[j].objectives, feasible[i].objectives)) keep = false;
+      // Of identical members, the first stays.
+      if (j < i && same_objectives(feasible[j].objectives, feasible[i].objectives)) keep = false;
+    }
+    if (keep) result.front.push_back(feasible[i]);
+  }
+  std::stable_sort(result.front.begin(), result.front.end(),
+                   [](const ParetoMember& a, const ParetoMember& b) {
+                     return a.objectives[0] < b.objectives[0];
+                   });
+  if (!result.front.empty()) result.weighted_optimum = weighted_optimum(result, result.weights);
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+std::size_t weighted_optimum(const ParetoResult& result, const std::vector<double>& weights) {
+  std::size_t best = 0;
+  double best_z = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < result.front.size(); ++i) {
+    double z = 0;
+    for (std::size_t k = 0; k < weights.size(); ++k)
+      z += weights[k] * result.front[i].objectives[k];
+    if (z < best_z) {
+      best_z = z;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace sprout::pagmo_plugin
