@@ -18,6 +18,11 @@
 namespace sprout::pagmo_plugin {
 namespace {
 
+// Every parameter is pagmo's default except the three step sizes, fractions of the box width:
+// sprout starts the population on smooth detours (initial_population.hpp), and a first step of
+// half the box (pagmo's CMA-ES and xNES sigma0, PSO's max_vel, which also draws PSO's initial
+// velocities) throws that start away. docs/pagmo.md measures both.
+//
 // pagmo's own stopping tests (population flatness ftol/xtol, GACO's impstop/evalstop) would end a
 // one-generation call without evaluating anything, and sprout's budget is the only stop wanted:
 // they are switched off.
@@ -44,7 +49,8 @@ AlgorithmEntry cmaes_entry() {
       Stepping::per_generation,
       1,
       5,
-      {real("sigma0", "initial step size, fraction of the box width per coordinate", 0.1, 1e-4, 1)},
+      {real("sigma0", "initial step size, fraction of the box width per coordinate (pagmo: 0.5)",
+            0.1, 1e-4, 1)},
       [](const OptionValues& o, unsigned gen, unsigned seed) {
         return pagmo::algorithm(pagmo::cmaes(gen, -1, -1, -1, -1, o.real("sigma0"), kNoTolerance,
                                              kNoTolerance, /*memory=*/true,
@@ -53,19 +59,20 @@ AlgorithmEntry cmaes_entry() {
 }
 
 AlgorithmEntry xnes_entry() {
-  return {"xnes",
-          "pagmo's exponential natural evolution strategy (Glasmachers 2010), ranked by Z",
-          Form::penalty,
-          Stepping::per_generation,
-          1,
-          5,
-          {real("sigma0", "initial search width, fraction of the box width per coordinate", 0.1,
-                1e-4, 1)},
-          [](const OptionValues& o, unsigned gen, unsigned seed) {
-            return pagmo::algorithm(pagmo::xnes(gen, -1, -1, -1, o.real("sigma0"), kNoTolerance,
-                                                kNoTolerance, /*memory=*/true,
-                                                /*force_bounds=*/true, seed));
-          }};
+  return {
+      "xnes",
+      "pagmo's exponential natural evolution strategy (Glasmachers 2010), ranked by Z",
+      Form::penalty,
+      Stepping::per_generation,
+      1,
+      5,
+      {real("sigma0", "initial search width, fraction of the box width per coordinate (pagmo: 0.5)",
+            0.01, 1e-4, 1)},
+      [](const OptionValues& o, unsigned gen, unsigned seed) {
+        return pagmo::algorithm(pagmo::xnes(gen, -1, -1, -1, o.real("sigma0"), kNoTolerance,
+                                            kNoTolerance, /*memory=*/true,
+                                            /*force_bounds=*/true, seed));
+      }};
 }
 
 AlgorithmEntry de_entry() {
@@ -128,7 +135,10 @@ AlgorithmEntry pso_entry() {
       {real("omega", "constriction coefficient (variant 5) or inertia weight (1-4)", 0.7298, 0, 1),
        real("eta1", "pull toward the particle's own best", 2.05, 0, 4),
        real("eta2", "pull toward the best of its neighbourhood", 2.05, 0, 4),
-       real("max_vel", "largest step per generation, fraction of the box width", 0.5, 1e-3, 1),
+       real("max_vel",
+            "largest step per generation, and initial speed, fraction of the box width (pagmo: "
+            "0.5)",
+            0.02, 1e-3, 1),
        integer("variant", "velocity rule 1..6 (5: canonical with constriction)", 5, 1, 6),
        integer("neighb_type", "topology: 1 gbest, 2 lbest ring, 3 von Neumann, 4 random", 2, 1, 4),
        integer("neighb_param", "neighbours per particle (lbest, random)", 4, 1, 1000)},

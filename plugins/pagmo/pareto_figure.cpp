@@ -39,6 +39,7 @@ std::string num(double x) {
 }
 
 std::string tick_label(double x) {
+  if (std::fabs(x) < 1e-9) x = 0;  // a tick computed as -1e-13 reads "0", not "-0"
   char b[32];
   std::snprintf(b, sizeof b, std::fabs(x) >= 1000 ? "%.0f" : "%.4g", x);
   return b;

@@ -50,20 +50,22 @@ std::vector<Highlight> front_highlights(const ParetoResult& result,
                                         const std::vector<double>& weights) {
   std::vector<Highlight> out;
   if (result.front.empty()) return out;
-  auto add = [&](std::size_t member, const std::string& label) {
-    for (const auto& h : out) {
-      if (h.member == member) return;
+  auto add = [&](std::size_t member, const std::string& label, const std::string& short_label) {
+    for (auto& h : out) {
+      if (h.member != member) continue;
+      h.label += ", " + label;
+      return;
     }
-    out.push_back({member, label, series_colour(out.size())});
+    out.push_back({member, label, short_label, series_colour(out.size())});
   };
   const std::size_t optimum = weighted_optimum(result, weights);
-  add(optimum, joined("weighted-sum optimum (b = ", weights_text(weights), ")"));
+  add(optimum, joined("weighted-sum optimum (b = ", weights_text(weights), ")"), "optimum");
   for (std::size_t k = 0; k < result.objective_names.size(); ++k) {
     std::size_t least = 0;
     for (std::size_t i = 1; i < result.front.size(); ++i) {
       if (result.front[i].objectives[k] < result.front[least].objectives[k]) least = i;
     }
-    add(least, joined("least ", result.objective_names[k]));
+    add(least, joined("least ", result.objective_names[k]), joined("min Z", k + 1));
   }
   return out;
 }
@@ -150,9 +152,7 @@ std::string pareto_top_view_svg(const ParetoResult& result, const std::vector<do
   std::vector<LabelledPath> paths;
   for (const auto& h : front_highlights(result, weights)) {
     const ParetoMember& m = result.front[h.member];
-    paths.push_back(
-        {joined(h.label.substr(0, h.label.find(" (")), ", Z ", fixed(m.evaluation.total, 1)),
-         m.path, false});
+    paths.push_back({joined(h.short_label, ": Z ", fixed(m.evaluation.total, 0)), m.path, false});
   }
   return top_view_svg(joined("Pareto front members on '", scenario.name, "'"), scenario, paths);
 }

@@ -11,10 +11,12 @@
 namespace sprout::pagmo_plugin {
 
 // The members worth a look: the weighted-sum optimum for `weights`, then the member least in each
-// objective (each member once), with a label and a colour shared by the scatter and the top view.
+// objective, with a label and a colour shared by the scatter and the top view. A member that is
+// several of these is shown once, with every label.
 struct Highlight {
   std::size_t member;
-  std::string label;
+  std::string label;        // for the scatter's legend, e.g. "least threat"
+  std::string short_label;  // for the top view's narrower legend, e.g. "min Z3"
   std::string colour;
 };
 std::vector<Highlight> front_highlights(const ParetoResult& result,
