@@ -12,6 +12,5 @@ target_compile_definitions(sprout_pagmo_tests PRIVATE
   SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
 add_dependencies(sprout_pagmo_tests sprout)
 doctest_discover_tests(sprout_pagmo_tests
-  TEST_PREFIX "pagmo: "
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")

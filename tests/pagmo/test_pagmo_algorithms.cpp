@@ -92,8 +92,10 @@ TEST_CASE("pagmo algorithms: an archipelago with an MSPGPP island and a CMA-ES i
   archi.push_back(pagmo::thread_island{},
                   pagmo::algorithm(pagmo::cmaes(5, -1, -1, -1, -1, 0.05, 0, 0, false, true, 2)),
                   start);
-  archi.evolve(2);
-  archi.wait_check();  // rethrows anything an island threw
+  for (int round = 0; round < 2; ++round) {
+    archi.evolve(1);
+    archi.wait_check();  // rethrows anything an island threw
+  }
   for (const auto& island : archi) {
     const pagmo::population pop = island.get_population();
     CHECK(pop.size() == 8);
