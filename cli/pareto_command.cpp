@@ -136,15 +136,21 @@ int run_pareto(const ParetoOptions& o) {
                   result.seconds, o.out.c_str());
   } else {
     const auto& best = result.front[pagmo_plugin::weighted_optimum(result, weights)];
-    std::snprintf(line, sizeof line,
-                  "%s on '%s' (seed %llu): %zu front members (%zu of %zu feasible); weighted-sum "
-                  "optimum Z = %.2f (length %.1f m, altitude %.2f, threat %.2f, maneuver %.3f); "
-                  "%zu evaluations, %.2f s; wrote %zu files to %s\n",
-                  o.algorithm.c_str(), scenario->name.c_str(),
-                  static_cast<unsigned long long>(o.seed), result.front.size(),
-                  result.feasible_in_population, result.population, best.evaluation.total,
-                  best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
-                  result.evaluations, result.seconds, files.size(), o.out.c_str());
+    double weighted = 0;
+    std::ostringstream b;
+    for (std::size_t k = 0; k < weights.size(); ++k) {
+      weighted += weights[k] * best.objectives[k];
+      b << (k ? "," : "") << weights[k];
+    }
+    std::snprintf(
+        line, sizeof line,
+        "%s on '%s' (seed %llu): %zu front members (%zu of %zu feasible); weighted-sum "
+        "optimum for b = %s: %.2f (length %.1f m, altitude %.2f, threat %.2f, maneuver "
+        "%.3f; Z = %.2f); %zu evaluations, %.2f s; wrote %zu files to %s\n",
+        o.algorithm.c_str(), scenario->name.c_str(), static_cast<unsigned long long>(o.seed),
+        result.front.size(), result.feasible_in_population, result.population, b.str().c_str(),
+        weighted, best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
+        best.evaluation.total, result.evaluations, result.seconds, files.size(), o.out.c_str());
   }
   std::cerr << line;
   return result.front.empty() ? 1 : 0;
