@@ -75,7 +75,7 @@ TEST_CASE("pareto: NSGA-II's front is non-dominated and feasible by the exact ev
   }
 }
 
-TEST_CASE("pareto: the same seed gives the same front; another seed another") {
+TEST_CASE("pareto: the same seed gives the same front, another seed another") {
   const ParetoResult again = pareto_front(test::paper_problem(), {"nsga2", 32, 25, 4, false});
   const ParetoResult& r = nsga2_front();
   REQUIRE(again.front.size() == r.front.size());
