@@ -20,6 +20,7 @@ Command add_eval_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_list_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_pareto_command(CLI::App& app);  // pareto_command.cpp; needs pagmo2
 Command add_help_command(CLI::App& app);
 
 // `sprout help [COMMAND]`: prints the help and returns the exit code, or nullopt when argv is

@@ -11,6 +11,7 @@
 #include "path_exports.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
+#include "seeder_setup.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/plan_figure.hpp"
 #include "sprout/plan_json.hpp"
@@ -146,7 +147,7 @@ std::string plan_figure(const Scenario& s, const PlanResult& r, const std::strin
 
 int run_plan(const PlanOptions& o) {
   check_ranges(o);
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = cli_seeder_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   OptionValues options = registry.default_options(o.seeder);
   const bool refining = o.refine != "none";

@@ -7,7 +7,7 @@
 using namespace sprout::test;
 
 namespace {
-const char* const kCommands[] = {"validate", "eval", "plan", "bench", "list", "help"};
+const char* const kCommands[] = {"validate", "eval", "plan", "bench", "list", "pareto", "help"};
 }
 
 TEST_CASE("cli: sprout help, sprout COMMAND --help and sprout help COMMAND") {
@@ -70,7 +70,7 @@ TEST_CASE("cli: list shows seeders, refiners and cost terms with defaults and ra
   }
 }
 
-TEST_CASE("cli: --json puts the result, and only it, on stdout; --quiet silences the summary") {
+TEST_CASE("cli: --json puts the result, and only it, on stdout, --quiet silences the summary") {
   TempDir dir;
   const std::string plan = "plan --iterations 10 --refine none --seed 4";
   const Run both = run_sprout(dir, plan + " --json --out " + quoted(dir.file("r.json").string()));

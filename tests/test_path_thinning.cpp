@@ -32,7 +32,7 @@ Waypoints detour(std::size_t n) {
 
 }  // namespace
 
-TEST_CASE("thinning: a straight line keeps its two ends; every dropped point is within tolerance") {
+TEST_CASE("thinning: a straight line keeps its two ends, every dropped point is within tolerance") {
   const Scenario s = test::small_scenario();
   const ThinnedPath straight = thin_path(s, straight_path(s, 50), 0.5);
   CHECK(straight.points.size() == 2);

@@ -69,7 +69,7 @@ TEST_CASE("plan cli: the result evaluates to the same cost with `sprout eval`") 
         doctest::Approx(planned.at("cost").at("total").get<double>()).epsilon(1e-12));
 }
 
-TEST_CASE("plan cli: the same seed gives the same path; options are set by name") {
+TEST_CASE("plan cli: the same seed gives the same path, options are set by name") {
   TempDir dir;
   Run a = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");
   Run b = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");

@@ -105,7 +105,7 @@ TEST_CASE("rrt: a target within one clear step connects without sampling") {
   CHECK(*tree.path == Waypoints{s.start, s.target});
 }
 
-TEST_CASE("rrt: the same generator state builds the same tree; another seed another") {
+TEST_CASE("rrt: the same generator state builds the same tree, another seed another") {
   const auto s = test::paper();
   const ObstacleModel obstacles(*s, true);
   Rng a(11), b(11), c(12);
