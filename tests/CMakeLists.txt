@@ -48,8 +48,12 @@ endif()
 # not the planner's.
 if(NOT SPROUT_SANITIZE)
   add_executable(sprout_timing_tests doctest_main.cpp timing/test_time_limits.cpp)
+  target_include_directories(sprout_timing_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(sprout_timing_tests PRIVATE sprout::core sprout::plugins sprout::refine
                         doctest::doctest sprout_warnings)
+  if(TARGET sprout::pagmo)
+    target_link_libraries(sprout_timing_tests PRIVATE sprout::pagmo)
+  endif()
   doctest_discover_tests(sprout_timing_tests TEST_PREFIX "timing: "
     PROPERTIES RUN_SERIAL TRUE LABELS timing)
 endif()

@@ -5,6 +5,7 @@
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
 #include "cli_runner.hpp"
+#include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/plan_json.hpp"
 
@@ -13,7 +14,7 @@ using namespace sprout;
 namespace {
 
 std::string result_without_timing(const std::string& seeder_name, const std::string& refiner) {
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = test::conformance_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   Problem problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
   const auto seeder = seeders.create(seeder_name, seeders.default_options(seeder_name));
@@ -32,7 +33,7 @@ std::string result_without_timing(const std::string& seeder_name, const std::str
 }  // namespace
 
 TEST_CASE("determinism: every seeder gives the same result JSON twice") {
-  for (const auto& name : builtin_seeder_registry().names()) {
+  for (const auto& name : test::conformance_registry().names()) {
     CAPTURE(name);
     CHECK(result_without_timing(name, "none") == result_without_timing(name, "none"));
   }

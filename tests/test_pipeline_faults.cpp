@@ -9,7 +9,9 @@
 
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
+#include "conformance_registry.hpp"
 #include "seed_fixtures.hpp"
+#include "sprout/input_error.hpp"
 #include "sprout/path_io.hpp"
 #include "sprout/planner.hpp"
 
@@ -69,7 +71,7 @@ PlanRequest small_request() {
 }  // namespace
 
 TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = test::conformance_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   for (const auto mode : {FailingTerm::Mode::throws, FailingTerm::Mode::nan}) {
     for (const auto& seeder_name : seeders.names()) {
@@ -78,7 +80,14 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
       const auto seeder = seeders.create(seeder_name, seeders.default_options(seeder_name));
       // How many calls the seeding makes (it is deterministic), from a healthy run.
       auto counting = std::make_shared<FailingTerm>(mode, 1L << 40);
-      plan_path(problem_with(counting), *seeder, nullptr, small_request());
+      try {
+        plan_path(problem_with(counting), *seeder, nullptr, small_request());
+      } catch (const InputError& e) {
+        // pagmo seeders refuse a term of unknown range (docs/pagmo.md): a clear refusal.
+        MESSAGE(seeder_name << " refuses the test's term: " << e.what());
+        CHECK(e.field() == "--seeder");
+        continue;
+      }
       const long seeding_calls = (1L << 40) - counting->left();
 
       // Failing half-way through the seeding: what was found before the fault stands.
@@ -86,6 +95,7 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
       REQUIRE_NOTHROW(
           half = plan_path(problem_with(std::make_shared<FailingTerm>(mode, seeding_calls / 2)),
                            *seeder, nullptr, small_request()));
+      CAPTURE(half.seed_stage.message);
       CHECK(half.seed_stage.status == "ok");
       for (const auto& c : half.candidates) {
         CHECK(c.evaluation.feasible);
@@ -116,7 +126,7 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
 }
 
 TEST_CASE("faults: a term that is NaN from the start gives no feasible path, and says why") {
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = test::conformance_registry();
   const Problem problem = problem_with(std::make_shared<FailingTerm>(FailingTerm::Mode::nan, 0));
   const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
   const PlanResult r = plan_path(problem, *seeder, nullptr, small_request());
@@ -129,7 +139,7 @@ TEST_CASE("faults: a term that is NaN from the start gives no feasible path, and
 
 TEST_CASE("faults: a refiner that throws leaves the seeds standing") {
   const Problem problem = problem_with(nullptr);
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = test::conformance_registry();
   const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
   const ThrowingRefiner refiner;
   PlanResult r;
@@ -149,7 +159,7 @@ TEST_CASE("faults: a seeder that throws, and one that finds nothing, end with a 
   CHECK(r.seed_stage.status == "failed");
   CHECK(doctest::String(r.failure_reason().c_str()) == doctest::Contains("injected seeder"));
 
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = test::conformance_registry();
   const Problem walled{std::make_shared<const Objective>(
                            std::make_shared<const Scenario>(test::walled_in_scenario())),
                        SplineSpec{}};

@@ -97,7 +97,12 @@ ExactTerms PathModel::exact(const Waypoints& path) const {
   ExactTerms e;
   e.feasible = assess_safety(s, path, /*with_messages=*/false).feasible;
   for (const auto& t : objective().terms()) {
-    const double v = t.term->value(s, path);
+    double v = std::numeric_limits<double>::quiet_NaN();
+    try {
+      v = t.term->value(s, path);
+    } catch (const std::exception&) {
+      // A user's term that throws makes the path unusable, as in Objective::evaluate.
+    }
     e.values.push_back(v);
     e.weighted += t.weight * v;  // eq. 12
   }

@@ -36,7 +36,9 @@ pagmo::vector_double RunTracker::fitness(const pagmo::vector_double& x) {
     return {std::isfinite(z) ? z : problem_.infeasible_score(model.path(x.data()))};
   }
   // Constrained: Z when feasible is sum b_i Z_i already; otherwise the exact terms are weighed.
-  pagmo::vector_double f{std::isfinite(z) ? z : model.exact(model.path(x.data())).weighted};
+  const double weighted = std::isfinite(z) ? z : model.exact(model.path(x.data())).weighted;
+  constexpr double kUnusable = 1e30;  // a faulty cost term: worse than any path, never NaN
+  pagmo::vector_double f{std::isnan(weighted) ? kUnusable : weighted};
   f.resize(1 + model.constraint_count());
   model.constraints(x.data(), f.data() + 1, nullptr);
   return f;

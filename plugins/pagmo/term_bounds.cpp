@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sprout/input_error.hpp"
+
 namespace sprout::pagmo_plugin {
 namespace {
 
@@ -27,8 +29,12 @@ double bound_of(const std::string& term, const Scenario& s) {
         s.maneuver.pitch_coeff * (std::numbers::pi / 2) / (s.uav.max_pitch_deg * kDegree);
     return (segments - 1.0) * yaw + segments * pitch;
   }
-  throw std::invalid_argument("pagmo problem: no bound is known for the cost term '" + term +
-                              "'; give one bound per term (ProblemOptions::term_bounds)");
+  // The penalty form ranks every feasible path below every infeasible one through this bound
+  // (docs/pagmo.md); a user's term has no known range, so the request cannot be met.
+  throw InputError("--seeder", "pagmo seeders need a bound on every cost term, and the term '" +
+                                   term +
+                                   "' has none; give ProblemOptions::term_bounds in C++, "
+                                   "or use one of sprout's own seeders");
 }
 
 }  // namespace

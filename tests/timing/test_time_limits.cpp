@@ -7,6 +7,7 @@
 
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
+#include "conformance_registry.hpp"
 #include "sprout/planner.hpp"
 #include "sprout/scenario_io.hpp"
 
@@ -25,7 +26,7 @@ Problem paper_problem() {
 // Wall time of a plan whose iteration and evaluation budgets cannot end it first.
 double timed_plan(const Problem& problem, const std::string& seeder_name,
                   const std::string& refiner_name, PlanResult& result) {
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = sprout::test::conformance_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   const auto seeder = seeders.create(seeder_name, seeders.default_options(seeder_name));
   const auto refiner = refiner_name.empty()
@@ -44,7 +45,7 @@ double timed_plan(const Problem& problem, const std::string& seeder_name,
 
 TEST_CASE("time limit: every seeder stops within the limit + 10 %") {
   const Problem problem = paper_problem();
-  const SeederRegistry seeders = builtin_seeder_registry();
+  const SeederRegistry seeders = sprout::test::conformance_registry();
   for (const auto& name : seeders.names()) {
     PlanResult result;
     const double seconds = timed_plan(problem, name, "", result);
