@@ -153,7 +153,8 @@ void JsonFields::reject_unknown() const {
     std::string hint = closest_name(it.key(), known_);
     std::string problem = "unknown field";
     if (!hint.empty()) problem += " (did you mean '" + hint + "'?)";
-    throw InputError(child_path(it.key()), problem);
+    // An empty key would leave the message without a field name.
+    throw InputError(child_path(it.key().empty() ? "\"\"" : it.key()), problem);
   }
 }
 
