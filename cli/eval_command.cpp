@@ -28,6 +28,7 @@ int run_eval(const EvalOptions& o) {
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);
   require_endpoints(*scenario, path);
+  require_check_node_budget(*scenario, path);
   const Objective objective(scenario);
   nlohmann::json report = evaluation_to_json(objective.evaluate(path));
   report["scenario"] = scenario->name;

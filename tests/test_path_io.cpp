@@ -92,7 +92,7 @@ TEST_CASE("path_io: result JSON and a bare JSON array") {
 TEST_CASE("path_io: a missing file and too few points name the path") {
   sprout::test::TempDir dir;
   const auto missing = dir.file("nope.csv");
-  check_refused(missing, "path", {"cannot open", missing.string()});
+  check_refused(missing, "path", {"does not exist", missing.string()});
   check_refused(dir.write("one.csv", "x,y,z\n1,2,3\n"), "path", {"at least 2 points", "got 1"});
   check_refused(dir.write("empty.csv", ""), "path", {"at least 2 points", "got 0"});
   check_refused(dir.write("header.csv", "x,y,z\n# nothing\n"), "path", {"at least 2 points"});

@@ -1,6 +1,7 @@
 #pragma once
 // The check nodes of a segment (cost-model §3): m = max(1, ceil(s / step)) equal steps, nodes
-// d_k = A + (k/m)(B - A), k = 0..m, with trapezoid weights (half at both ends).
+// d_k = A + (k/m)(B - A), k = 0..m, with trapezoid weights (half at both ends); m is capped at
+// kMaxSegmentSteps.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -10,6 +11,19 @@
 
 namespace sprout {
 
+// No segment has more steps than this. A path that `sprout eval` accepts never reaches it (it has
+// at most kMaxPathCheckNodes nodes in all, path_io.hpp), nor does a straight line across a valid
+// scenario's box (scenario_validate.cpp); a seeder's or refiner's path that strays far out of the
+// box is checked more coarsely instead of for hours, and without an overflowing cast.
+inline constexpr std::size_t kMaxSegmentSteps = 10'000'000;
+inline constexpr std::size_t kMaxPathCheckNodes = 10'000'000;
+
+// ceil(length / step), at least 1, as a double: it may be beyond any count (inf), and is 1 for a
+// NaN length.
+inline double segment_steps(double length, double step) {
+  return std::max(1.0, std::ceil(length / step));
+}
+
 struct SegmentNodes {
   Vec3 a, delta;   // first node and B - A
   double length;   // s_j
@@ -18,7 +32,9 @@ struct SegmentNodes {
 
   SegmentNodes(const Vec3& from, const Vec3& to, double step)
       : a(from), delta(to - from), length(delta.norm()) {
-    m = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / step)));
+    const double steps = segment_steps(length, step);
+    m = steps < static_cast<double>(kMaxSegmentSteps) ? static_cast<std::size_t>(steps)
+                                                      : kMaxSegmentSteps;
     spacing = length / static_cast<double>(m);
   }
   double t(std::size_t k) const { return static_cast<double>(k) / static_cast<double>(m); }

@@ -4,15 +4,18 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "sprout/check_nodes.hpp"
 #include "sprout/input_error.hpp"
+#include "sprout/text_file.hpp"
 
 namespace sprout {
 namespace {
 
 constexpr std::size_t kMaxPoints = 1000000;
+// A million points as JSON or CSV at full precision take under 80 MB.
+constexpr std::size_t kMaxPathBytes = 100 * 1024 * 1024;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
@@ -98,7 +101,11 @@ Waypoints read_json(const std::string& text, const std::string& name) {
     Vec3 q;
     for (int a = 0; a < 3; ++a) {
       const auto& v = p[static_cast<std::size_t>(a)];
-      if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      // A non-number is named by its type: dumping it could print megabytes, or recurse as deep
+      // as the user nested it.
+      if (!v.is_number())
+        throw InputError(where, "expected finite numbers, got " + std::string(v.type_name()));
+      if (!std::isfinite(v.get<double>())) {
         throw InputError(where, "expected finite numbers, got " + v.dump());
       }
       q[a] = v.get<double>();
@@ -110,20 +117,19 @@ Waypoints read_json(const std::string& text, const std::string& name) {
 
 }  // namespace
 
-Waypoints read_path_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("path", "cannot open file '" + file.string() + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+Waypoints parse_path_text(const std::string& text, const std::string& name) {
   const std::string first = trim(text).substr(0, 1);
-  Waypoints path = (first == "{" || first == "[") ? read_json(text, file.string())
-                                                  : read_csv(text, file.string());
+  Waypoints path = (first == "{" || first == "[") ? read_json(text, name) : read_csv(text, name);
   if (path.size() < 2) {
-    throw InputError("path", file.string() + ": a path needs at least 2 points, got " +
-                                 std::to_string(path.size()));
+    throw InputError("path",
+                     name + ": a path needs at least 2 points, got " + std::to_string(path.size()));
   }
   return path;
+}
+
+Waypoints read_path_file(const std::filesystem::path& file) {
+  const std::string text = read_text_file(file, kMaxPathBytes, "path", "the limit of path files");
+  return parse_path_text(text, file.string());
 }
 
 void require_endpoints(const Scenario& s, const Waypoints& path) {
@@ -143,6 +149,19 @@ void require_endpoints(const Scenario& s, const Waypoints& path) {
   if (!same(path.back(), s.target)) {
     throw InputError("path",
                      "the last point " + fmt(path.back()) + " is not the target " + fmt(s.target));
+  }
+}
+
+void require_check_node_budget(const Scenario& s, const Waypoints& path) {
+  double nodes = 0;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    nodes += segment_steps((path[j + 1] - path[j]).norm(), s.evaluation.threat_step) + 1;
+  }
+  if (!(nodes <= static_cast<double>(kMaxPathCheckNodes))) {
+    std::ostringstream o;
+    o << "its " << nodes << " check nodes (length / evaluation.threat_step) exceed the limit of "
+      << kMaxPathCheckNodes << " check nodes of a path";
+    throw InputError("path", o.str());
   }
 }
 

@@ -1,10 +1,8 @@
 #include "sprout/scenario_io.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "sprout/input_error.hpp"
 #include "sprout/json_fields.hpp"
+#include "sprout/text_file.hpp"
 
 namespace sprout {
 namespace {
@@ -12,6 +10,8 @@ namespace {
 // Limits that keep a typo from exhausting memory; each is named in its error message.
 constexpr double kMaxSamples = 100000;
 constexpr std::size_t kMaxThreats = 10000;
+// 10000 threats take about 1 MB of JSON; a parsed document costs ten times its text in memory.
+constexpr std::size_t kMaxScenarioBytes = 16 * 1024 * 1024;
 
 void read_bounds(JsonFields& f, Bounds& b) {
   const auto* v = f.member("bounds");
@@ -211,18 +211,21 @@ Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::p
   return s;
 }
 
-Scenario load_scenario_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("scenario", "cannot open file '" + file.string() + "'");
-  std::stringstream text;
-  text << in.rdbuf();
+Scenario parse_scenario_text(const std::string& text, const std::string& source,
+                             const std::filesystem::path& base_dir) {
   nlohmann::json document;
   try {
-    document = nlohmann::json::parse(text.str());
+    document = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse errors, and overflow such as 1e999
-    throw InputError("scenario", "'" + file.string() + "' is not valid JSON: " + e.what());
+    throw InputError("scenario", "'" + source + "' is not valid JSON: " + e.what());
   }
-  Scenario s = parse_scenario(document, file.parent_path());
+  return parse_scenario(document, base_dir);
+}
+
+Scenario load_scenario_file(const std::filesystem::path& file) {
+  const std::string text =
+      read_text_file(file, kMaxScenarioBytes, "scenario", "the limit of scenario files");
+  Scenario s = parse_scenario_text(text, file.string(), file.parent_path());
   if (s.name == "unnamed") s.name = file.stem().string();
   return s;
 }

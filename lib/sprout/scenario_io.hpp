@@ -13,7 +13,12 @@ namespace sprout {
 // Parses, builds (terrain, radii) and validates. Relative terrain file names are resolved
 // against base_dir. Throws InputError naming the field on any problem.
 Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::path& base_dir);
-// Reads a scenario file; malformed JSON is an InputError naming the file, line and column.
+// Parses JSON text, then as parse_scenario. Malformed JSON is an InputError naming `source` (the
+// file name), line and column.
+Scenario parse_scenario_text(const std::string& text, const std::string& source,
+                             const std::filesystem::path& base_dir);
+// Reads a scenario file (at most 16 MB) and parses it with parse_scenario_text; the scenario is
+// named after the file unless it has a name.
 Scenario load_scenario_file(const std::filesystem::path& file);
 
 // The names of the built-in scenarios ("paper": Tables 1-2 of the paper over generated hills).
