@@ -167,6 +167,9 @@ HeightField place_in_file_order(Raster raster, const DemSpec& spec) {
 // The geotransform maps pixel (col, row) to (gt0 + col*gt1 + row*gt2, gt3 + col*gt4 + row*gt5).
 // Only an unrotated, square-pixelled, west-to-east one maps onto a HeightField.
 void require_plain_geotransform(const double (&gt)[6], const std::string& file) {
+  if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); })) {
+    fail_georeference(file, "has a georeference that is not finite");
+  }
   if (gt[2] != 0 || gt[4] != 0) fail_georeference(file, "has a rotated georeference");
   if (!(gt[1] > 0)) fail_georeference(file, "has pixels that run east to west");
   const double width = std::fabs(gt[1]), height = std::fabs(gt[5]);
@@ -201,6 +204,10 @@ HeightField place_by_georeference(GDALDataset& dataset, Raster raster, const std
   if (gt[5] < 0) {
     origin_y = gt[3] + (static_cast<double>(raster.rows) - 0.5) * gt[5];
     flip_rows(raster);
+  }
+  // Finite parts can still overflow (a pixel of 1e308 m).
+  if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+    fail_georeference(file, "has a georeference beyond the range of numbers");
   }
   return HeightField(raster.rows, raster.cols, gt[1], origin_x, origin_y,
                      std::move(raster.heights));

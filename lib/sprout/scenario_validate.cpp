@@ -2,11 +2,17 @@
 #include <cmath>
 #include <sstream>
 
+#include "sprout/check_nodes.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario.hpp"
 
 namespace sprout {
 namespace {
+
+// A straight line across the box has at most this many check nodes: a million is a 1000 km box at
+// 1 m, or a 10 km box at 1 cm. It keeps every evaluation of a path inside the box bounded (a
+// seeder evaluates thousands of paths), well below kMaxSegmentSteps.
+constexpr double kMaxDiagonalCheckNodes = 1e6;
 
 std::string fmt(double x) {
   std::ostringstream s;
@@ -79,6 +85,28 @@ void check_endpoint(const Scenario& s, const Vec3& p, const std::string& field) 
   }
 }
 
+// A DEM must cover the box's x-y rectangle. Up to one cell short on a side is allowed: a map of
+// n pixels read one pixel to a metre spans n - 1 metres between its first and last node (the
+// paper's 1045 x 879 map covers [0, 1044] x [0, 878] of its [0, 1045] x [0, 879] box), and the
+// terrain continues its edge beyond the grid.
+void check_dem_covers_bounds(const Scenario& s) {
+  if (s.terrain_spec.kind != TerrainKind::dem || !s.terrain) return;
+  const HeightField& t = *s.terrain;
+  const double slack = t.cell_size() * (1 + 1e-9);
+  const bool covers =
+      t.origin_x() <= s.bounds.min.x() + slack && t.max_x() >= s.bounds.max.x() - slack &&
+      t.origin_y() <= s.bounds.min.y() + slack && t.max_y() >= s.bounds.max.y() - slack;
+  if (!covers) {
+    throw InputError("terrain.file",
+                     "'" + s.terrain_spec.dem.file + "' covers x [" + fmt(t.origin_x()) + ", " +
+                         fmt(t.max_x()) + "] y [" + fmt(t.origin_y()) + ", " + fmt(t.max_y()) +
+                         "], less than the bounds x [" + fmt(s.bounds.min.x()) + ", " +
+                         fmt(s.bounds.max.x()) + "] y [" + fmt(s.bounds.min.y()) + ", " +
+                         fmt(s.bounds.max.y()) + "] (by more than one cell of " +
+                         fmt(t.cell_size()) + " m)");
+  }
+}
+
 }  // namespace
 
 void validate_fields(const Scenario& s) {
@@ -110,6 +138,13 @@ void validate_fields(const Scenario& s) {
     throw InputError(
         "evaluation.threat_step",
         "must be at least 0.01 m (the limit of threat_step), got " + fmt(s.evaluation.threat_step));
+  }
+  const double diagonal = (s.bounds.max - s.bounds.min).norm();
+  if (!(diagonal / s.evaluation.threat_step <= kMaxDiagonalCheckNodes)) {
+    throw InputError("evaluation.threat_step",
+                     fmt(s.evaluation.threat_step) + " m over the bounds box's diagonal of " +
+                         fmt(diagonal) + " m gives " + fmt(diagonal / s.evaluation.threat_step) +
+                         " check nodes, more than the limit of 1e+06 check nodes across the box");
   }
   for (std::size_t i = 0; i < s.threats.size(); ++i) {
     check_threat(s.threats[i], "threats[" + std::to_string(i) + "]");
@@ -149,6 +184,7 @@ void validate(const Scenario& s) {
           "must be at least the hard radius (" + fmt(r.hard) + " m), got " + fmt(r.danger));
     }
   }
+  check_dem_covers_bounds(s);
   check_endpoint(s, s.start, "start");
   check_endpoint(s, s.target, "target");
   if ((s.start - s.target).norm() < 1e-6) {

@@ -16,6 +16,10 @@ namespace {
 
 // A larger grid is almost certainly a typo in cell_size, and would take gigabytes.
 constexpr double kMaxGridNodes = 50e6;
+// Every hill is summed at every node: 2e9 terms take a few seconds. Each hill also keeps a profile
+// along both axes (8 bytes a node): 25 million of those are 200 MB.
+constexpr double kMaxHillTerms = 2e9;
+constexpr double kMaxProfileNodes = 25e6;
 
 // splitmix64 (Steele, Lea & Flood, 2014): tiny, fast, and its output is fixed by its definition,
 // so a seed means the same terrain with every compiler and standard library.
@@ -149,6 +153,17 @@ HeightField make_synthetic_terrain(const SyntheticTerrainSpec& spec) {
   require(rows * cols <= kMaxGridNodes, "cell_size",
           "a " + text(cols) + " x " + text(rows) + " grid (cell_size " + text(spec.cell_size) +
               ") exceeds the limit of 50 million nodes; use a larger cell_size");
+  const double hills = spec.hills;
+  require(rows * cols * hills <= kMaxHillTerms, "hills",
+          text(hills) + " hills over a " + text(cols) + " x " + text(rows) + " grid are " +
+              text(rows * cols * hills) +
+              " hill-node terms, more than the limit of 2e+09; use fewer hills or a larger "
+              "cell_size");
+  require((rows + cols) * hills <= kMaxProfileNodes, "hills",
+          text(hills) + " hills over a " + text(cols) + " x " + text(rows) + " grid need " +
+              text((rows + cols) * hills) +
+              " profile nodes, more than the limit of 2.5e+07; use fewer hills or a larger "
+              "cell_size");
   const auto n_rows = static_cast<std::size_t>(rows), n_cols = static_cast<std::size_t>(cols);
   std::vector<float> heights = sum_of_hills(draw_hills(spec), spec, n_rows, n_cols);
   normalise(heights, spec.max_height);
