@@ -14,6 +14,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SPROUT_WERROR "Treat compiler warnings as errors" ON)
 option(SPROUT_BUILD_TESTS "Build the doctest suite" ON)
 option(SPROUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SPROUT_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPROUT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+# Set before any target exists, so that every sprout target (libraries, CLI, tests, examples) is
+# instrumented: a sanitizer misses what happens in uninstrumented code. UB is fatal (no recovery),
+# so that it fails a test instead of printing a line nobody reads. See docs/reliability.md.
+if(SPROUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SPROUT_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SPROUT_BUILD_FUZZERS needs clang (libFuzzer), e.g. "
+                      "-DCMAKE_CXX_COMPILER=clang++-14; this is ${CMAKE_CXX_COMPILER_ID}")
+endif()
 
 # Every sprout target links this for one consistent set of warnings.
 add_library(sprout_warnings INTERFACE)
@@ -33,5 +48,8 @@ add_subdirectory(cli)
 if(SPROUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPROUT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(examples)

@@ -3,7 +3,9 @@ include(${doctest_DIR}/doctest.cmake)
 
 # One doctest executable holds every unit suite (test_*.cpp); CTest sees each test case.
 file(GLOB SPROUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES})
+# fuzz/fuzz_inputs.cpp: what the fuzz targets do with one input; test_fuzz_corpus.cpp replays the
+# corpus through it.
+add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES} fuzz/fuzz_inputs.cpp)
 target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins sprout::refine doctest::doctest GDAL::GDAL sprout_warnings)
 

@@ -1,0 +1,21 @@
+# libFuzzer targets (clang only): the scenario parser, the path-file parser and the DEM reader.
+# Their code is in fuzz_inputs.cpp; scripts/fuzz runs them. The core library is compiled once more
+# for them, with coverage instrumentation, so that the ordinary tests do not pay for it.
+set(SPROUT_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+get_target_property(SPROUT_CORE_FUZZ_SOURCES sprout_core SOURCES)
+# Benchmark reports and figures are never reached from the fuzzed inputs.
+list(FILTER SPROUT_CORE_FUZZ_SOURCES EXCLUDE REGEX "/(bench_[a-z_]+|svg_figures)\\.cpp$")
+add_library(sprout_core_fuzz STATIC ${SPROUT_CORE_FUZZ_SOURCES})
+target_include_directories(sprout_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+target_compile_options(sprout_core_fuzz PRIVATE ${SPROUT_FUZZ_FLAGS})
+target_link_libraries(sprout_core_fuzz
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE GDAL::GDAL sprout_warnings)
+
+foreach(input scenario path dem)
+  add_executable(fuzz_${input} fuzz_${input}.cpp fuzz_inputs.cpp)
+  target_compile_options(fuzz_${input} PRIVATE ${SPROUT_FUZZ_FLAGS})
+  target_link_options(fuzz_${input} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${input} PRIVATE sprout_core_fuzz GDAL::GDAL sprout_warnings)
+endforeach()

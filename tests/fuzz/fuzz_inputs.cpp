@@ -1,0 +1,109 @@
+#include "fuzz_inputs.hpp"
+
+#include <cpl_conv.h>
+#include <cpl_vsi.h>
+
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "sprout/evaluation_json.hpp"
+#include "sprout/input_error.hpp"
+#include "sprout/objective.hpp"
+#include "sprout/path_io.hpp"
+#include "sprout/scenario_io.hpp"
+#include "sprout/terrain_sources.hpp"
+
+namespace sprout::fuzz {
+namespace {
+
+// Relative DEM names in a fuzzed scenario resolve here, where nothing exists, so that the fuzzer
+// never reads whatever lies in the working directory.
+constexpr const char* kNowhere = "/nonexistent-sprout-fuzz";
+
+void require(bool property, const char* what) {
+  if (!property) throw std::logic_error(what);
+}
+
+// The evaluation the command line would report; its JSON must be writable.
+void evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const Waypoints& path) {
+  const Objective objective(scenario);
+  const Evaluation e = objective.evaluate(path);
+  // (A feasible path may still cost +inf: huge weights overflow, which is the user's business.)
+  require(e.feasible || std::isinf(e.total), "an infeasible path costs +inf");
+  (void)evaluation_to_json(e).dump();
+}
+
+const std::shared_ptr<const Scenario>& paper() {
+  static const auto scenario = std::make_shared<const Scenario>(resolve_scenario("paper"));
+  return scenario;
+}
+
+}  // namespace
+
+void configure_gdal() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    CPLSetConfigOption("GDAL_CACHEMAX", "64");  // MB; the default is 5 % of the machine's memory
+    CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
+    CPLSetConfigOption("GDAL_HTTP_TIMEOUT", "1");  // should a VRT name a URL
+  });
+}
+
+void scenario_input(const std::string& text) {
+  configure_gdal();
+  Scenario s;
+  try {
+    s = parse_scenario_text(text, "fuzz.json", kNowhere);
+  } catch (const InputError&) {
+    return;
+  }
+  // What validate prints, it must be able to write, and read back as the same scenario.
+  const nlohmann::json written = scenario_to_json(s);
+  (void)written.dump();
+  try {
+    (void)parse_scenario(written, kNowhere);
+  } catch (const InputError& e) {
+    throw std::logic_error(std::string("an accepted scenario's JSON is refused: ") + e.what());
+  }
+  auto scenario = std::make_shared<const Scenario>(std::move(s));
+  evaluate_and_report(scenario, straight_path(*scenario, scenario->evaluation.samples));
+}
+
+void path_input(const std::string& text) {
+  configure_gdal();
+  try {
+    const Waypoints path = parse_path_text(text, "fuzz-path");
+    require(path.size() >= 2, "a parsed path has at least 2 points");
+    require_endpoints(*paper(), path);
+    require_check_node_budget(*paper(), path);
+    evaluate_and_report(paper(), path);
+  } catch (const InputError&) {
+  }
+}
+
+void dem_input(const std::string& bytes) {
+  configure_gdal();
+  const std::string file = "/vsimem/sprout-fuzz-dem";
+  // GDAL reads the bytes in place (no copy, not freed by GDAL).
+  VSILFILE* handle = VSIFileFromMemBuffer(
+      file.c_str(), reinterpret_cast<GByte*>(const_cast<char*>(bytes.data())), bytes.size(), FALSE);
+  require(handle != nullptr, "GDAL makes an in-memory file");
+  VSIFCloseL(handle);
+  for (const bool file_order : {true, false}) {
+    DemSpec spec;
+    spec.file = file;
+    if (file_order) spec.cell_size = 1.0;
+    try {
+      const HeightField f = read_dem(spec);
+      require(f.rows() >= 2 && f.cols() >= 2, "a DEM has at least 2 x 2 nodes");
+      const double h = f.height(0.5 * (f.origin_x() + f.max_x()), 0.5 * (f.origin_y() + f.max_y()));
+      require(h >= 0 && h <= f.max_height(), "the terrain lies between 0 and its highest node");
+    } catch (const InputError&) {
+    }
+  }
+  VSIUnlink(file.c_str());
+}
+
+}  // namespace sprout::fuzz

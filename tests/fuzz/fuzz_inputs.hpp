@@ -1,0 +1,30 @@
+#pragma once
+// What each fuzz target does with one input, the way `sprout` would. Shared by the libFuzzer
+// targets (fuzz_*.cpp) and the normal test suite (test_fuzz_corpus.cpp), which replays every
+// corpus file, crashes found included, so that a fixed crash stays fixed.
+//
+// Each function returns normally when the input was accepted or refused as bad input
+// (sprout::InputError, exit 2 on the command line). Anything else escapes or aborts, and is a
+// finding: a crash, a sanitizer report, a leak, another exception (exit 3 on the command line),
+// or a broken property (std::logic_error).
+#include <string>
+
+namespace sprout::fuzz {
+
+// JSON text as a scenario file: parsed, built and validated (sprout validate); when accepted, its
+// straight line is evaluated (sprout eval --straight) and its JSON form must parse back.
+void scenario_input(const std::string& text);
+
+// The text of a path file, CSV or JSON (sprout eval paper --path FILE): parsed; when its ends are
+// the paper scenario's start and target, evaluated and reported.
+void path_input(const std::string& text);
+
+// The bytes of a DEM file, through a GDAL in-memory file: read in file order (cell_size 1) and by
+// its georeference.
+void dem_input(const std::string& bytes);
+
+// GDAL settings for many inputs in one process (a small block cache, no directory scans). Called
+// by the functions above; harmless to call again.
+void configure_gdal();
+
+}  // namespace sprout::fuzz
