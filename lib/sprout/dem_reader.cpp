@@ -102,6 +102,28 @@ void require_usable_size(const std::string& file, int cols, int rows) {
   }
 }
 
+// What GDAL allocates to read band 1 follows the file's layout, not just its size: a block holds
+// every band of a pixel-interleaved file, and a corrupt header can declare blocks far larger than
+// the raster. Both are refused before GDAL allocates gigabytes (found by fuzzing the reader).
+void require_usable_layout(GDALDataset& dataset, const std::string& file, int cols, int rows) {
+  const double bands = dataset.GetRasterCount();
+  const double pixels = static_cast<double>(cols) * static_cast<double>(rows);
+  if (pixels * bands > kMaxPixels) {
+    fail(kFileField, quoted(file) + " holds " + text(bands) + " bands of " + std::to_string(cols) +
+                         " x " + std::to_string(rows) +
+                         " pixels, more than the limit of 100 million values");
+  }
+  int block_cols = 0, block_rows = 0;
+  dataset.GetRasterBand(1)->GetBlockSize(&block_cols, &block_rows);
+  const double block = static_cast<double>(block_cols) * static_cast<double>(block_rows);
+  // A tile may overhang a small raster (256 x 256 tiles on a 3 x 3 map), never by this much.
+  constexpr double kTileSlack = 4096.0 * 4096.0;
+  if (block > std::max(pixels, kTileSlack)) {
+    fail(kFileField, quoted(file) + " declares blocks of " + std::to_string(block_cols) + " x " +
+                         std::to_string(block_rows) + " pixels, larger than the raster (corrupt?)");
+  }
+}
+
 // The band's no-data value as the float the cells hold. A float band's no-data is often written
 // as text that misses FLT_MAX by a rounding (-3.402823e+38); such a value means FLT_MAX itself.
 float no_data_marker(double no_data) {
@@ -125,6 +147,7 @@ void zero_no_data(GDALRasterBand& band, std::vector<float>& heights) {
 Raster read_band_1(GDALDataset& dataset, const std::string& file) {
   const int cols = dataset.GetRasterXSize(), rows = dataset.GetRasterYSize();
   require_usable_size(file, cols, rows);
+  require_usable_layout(dataset, file, cols, rows);
   Raster raster;
   raster.rows = static_cast<std::size_t>(rows);
   raster.cols = static_cast<std::size_t>(cols);
