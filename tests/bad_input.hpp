@@ -5,7 +5,9 @@
 // file.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -30,27 +32,45 @@ inline std::vector<std::string> scenario_commands(const TempDir& dir, const std:
           "plan " + quoted(scenario) + " --iterations 5 --refine none" + out};
 }
 
-// `sprout ARGS` refuses the input as bad input and leaves no out.json behind in `dir`.
-inline void check_cli_refuses(const TempDir& dir, const std::string& args,
+// Where SPROUT_CATALOGUE_LOG names a file, each refusal is appended to it as one JSON line
+// (input, command, exit code, message): docs/reliability.md's table is made from it.
+inline void log_refusal(const std::string& what, const std::string& args, const Run& r) {
+  const char* log = std::getenv("SPROUT_CATALOGUE_LOG");
+  if (log == nullptr || *log == '\0') return;
+  const std::string command = args.substr(0, args.find(' '));
+  const json line = {{"input", what},
+                     {"command", command},
+                     {"code", r.code},
+                     {"message", lines_of(r.err).empty() ? "" : lines_of(r.err).front()}};
+  std::ofstream(log, std::ios::app) << line.dump() << "\n";
+}
+
+// `sprout ARGS` refuses the input `what` as bad input and leaves no out.json behind in `dir`.
+inline void check_cli_refuses(const TempDir& dir, const std::string& what, const std::string& args,
                               const std::vector<std::string>& words) {
+  CAPTURE(what);
   CAPTURE(args);
-  check_bad_input(run_sprout(dir, args), words);
+  const Run r = run_sprout(dir, args);
+  log_refusal(what, args, r);
+  check_bad_input(r, words);
   check_no_output_file(dir, "out.json");
 }
 
 // validate, eval and plan all refuse the scenario file.
-inline void check_refused_by_every_command(const TempDir& dir, const std::filesystem::path& file,
+inline void check_refused_by_every_command(const TempDir& dir, const std::string& what,
+                                           const std::filesystem::path& file,
                                            const std::vector<std::string>& words) {
-  for (const auto& args : scenario_commands(dir, file.string()))
-    check_cli_refuses(dir, args, words);
+  for (const auto& args : scenario_commands(dir, file.string())) {
+    check_cli_refuses(dir, what, args, words);
+  }
 }
 
 // Each entry written as a scenario file, then refused by every command.
 inline void check_scenario_catalogue(const std::vector<BadInput>& table) {
   TempDir dir;
   for (const auto& entry : table) {
-    CAPTURE(entry.what);
-    check_refused_by_every_command(dir, dir.write("scenario.json", entry.text), entry.words);
+    check_refused_by_every_command(dir, entry.what, dir.write("scenario.json", entry.text),
+                                   entry.words);
   }
 }
 

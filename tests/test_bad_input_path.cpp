@@ -27,9 +27,8 @@ std::string eval_args(const TempDir& dir, const std::filesystem::path& path) {
 void check_path_catalogue(const std::vector<BadInput>& table, const std::string& extension) {
   TempDir dir;
   for (const auto& entry : table) {
-    CAPTURE(entry.what);
     const auto file = dir.write("path" + extension, entry.text);
-    check_cli_refuses(dir, eval_args(dir, file), entry.words);
+    check_cli_refuses(dir, entry.what, eval_args(dir, file), entry.words);
   }
 }
 
@@ -38,7 +37,7 @@ void check_path_catalogue(const std::vector<BadInput>& table, const std::string&
 TEST_CASE("bad input: CSV path files") {
   check_path_catalogue(
       {
-          {"an empty file", "", {"path", "at least 2 points", "got 0"}},
+          {"an empty path file", "", {"path", "at least 2 points", "got 0"}},
           {"a header only", "x,y,z\n", {"path", "at least 2 points", "got 0"}},
           {"one point", kStart, {"path", "at least 2 points", "got 1"}},
           {"a word", kStart + "a,b,c\n" + kTarget, {"path", "line 2", "'a'"}},
@@ -96,10 +95,10 @@ TEST_CASE("bad input: JSON path files") {
 
 TEST_CASE("bad input: path files that are missing, folders, or too large") {
   TempDir dir;
-  check_cli_refuses(dir, eval_args(dir, dir.file("missing.csv")),
+  check_cli_refuses(dir, "a missing path file", eval_args(dir, dir.file("missing.csv")),
                     {"path", "missing.csv", "does not exist"});
   std::filesystem::create_directory(dir.file("folder.csv"));
-  check_cli_refuses(dir, eval_args(dir, dir.file("folder.csv")),
+  check_cli_refuses(dir, "a folder as path file", eval_args(dir, dir.file("folder.csv")),
                     {"path", "folder.csv", "is a directory"});
   // 1 000 001 points (7 MB of CSV).
   std::string many;
@@ -107,17 +106,19 @@ TEST_CASE("bad input: path files that are missing, folders, or too large") {
   many += kStart;
   for (int i = 0; i < 999999; ++i) many += "500,500,300\n";
   many += kTarget;
-  check_cli_refuses(dir, eval_args(dir, dir.write("many.csv", many)),
+  check_cli_refuses(dir, "1 000 001 points", eval_args(dir, dir.write("many.csv", many)),
                     {"path", "limit of path points"});
   // 101 MB of zeros, made as a sparse file: refused before it is read whole.
   const auto huge = dir.write("huge.csv", "");
   std::filesystem::resize_file(huge, 101u * 1024 * 1024);
-  check_cli_refuses(dir, eval_args(dir, huge), {"path", "100 MB", "limit of path files"});
+  check_cli_refuses(dir, "a 101 MB path file", eval_args(dir, huge),
+                    {"path", "100 MB", "limit of path files"});
 }
 
 TEST_CASE("bad input: scenario files that are folders") {
   TempDir dir;
   std::filesystem::create_directory(dir.file("folder.json"));
-  sprout::test::check_refused_by_every_command(dir, dir.file("folder.json"),
+  sprout::test::check_refused_by_every_command(dir, "a folder as scenario file",
+                                               dir.file("folder.json"),
                                                {"scenario", "folder.json", "is a directory"});
 }

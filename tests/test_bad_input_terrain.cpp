@@ -80,8 +80,7 @@ TEST_CASE("bad input: DEM files that cannot be read") {
        {"terrain.file", "limit of 100 million pixels"}},
   };
   for (const auto& c : table) {
-    CAPTURE(c.what);
-    check_refused_by_every_command(dir, dir.write("scenario.json", c.scenario), c.words);
+    check_refused_by_every_command(dir, c.what, dir.write("scenario.json", c.scenario), c.words);
   }
 }
 
@@ -119,8 +118,7 @@ TEST_CASE("bad input: DEMs that do not cover the bounds or cannot be placed") {
        {"terrain.origin", "cell_size"}},
   };
   for (const auto& c : table) {
-    CAPTURE(c.what);
-    check_refused_by_every_command(dir, dir.write("scenario.json", c.scenario), c.words);
+    check_refused_by_every_command(dir, c.what, dir.write("scenario.json", c.scenario), c.words);
   }
 }
 
@@ -135,7 +133,8 @@ TEST_CASE("bad input: an endpoint under a DEM's terrain") {
       {"start", {100, 100, 600}},
       {"target", {850, 750, 505}},
       {"terrain", {{"type", "dem"}, {"file", plateau.string()}, {"cell_size", 400}}}};
-  check_refused_by_every_command(dir, dir.write("scenario.json", scenario.dump()),
+  check_refused_by_every_command(dir, "target under a DEM's terrain",
+                                 dir.write("scenario.json", scenario.dump()),
                                  {"target", "below the terrain"});
 }
 
