@@ -23,6 +23,8 @@ constexpr const char* kFileField = "terrain.file";
 constexpr const char* kCellSizeField = "terrain.cell_size";
 // A larger raster is almost certainly not a path-planning map, and would take gigabytes to read.
 constexpr double kMaxPixels = 100e6;
+// Band 1 is read; a file of thousands of bands is no DEM, and GDAL is slow to read it.
+constexpr double kMaxBands = 1000;
 
 void register_gdal_drivers() {
   static std::once_flag registered;
@@ -108,6 +110,10 @@ void require_usable_size(const std::string& file, int cols, int rows) {
 void require_usable_layout(GDALDataset& dataset, const std::string& file, int cols, int rows) {
   const double bands = dataset.GetRasterCount();
   const double pixels = static_cast<double>(cols) * static_cast<double>(rows);
+  if (bands > kMaxBands) {
+    fail(kFileField, quoted(file) + " has " + text(bands) +
+                         " bands, more than the limit of 1000 bands (a DEM has one)");
+  }
   if (pixels * bands > kMaxPixels) {
     fail(kFileField, quoted(file) + " holds " + text(bands) + " bands of " + std::to_string(cols) +
                          " x " + std::to_string(rows) +
