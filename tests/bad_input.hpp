@@ -42,7 +42,9 @@ inline void log_refusal(const std::string& what, const std::string& args, const 
                      {"command", command},
                      {"code", r.code},
                      {"message", lines_of(r.err).empty() ? "" : lines_of(r.err).front()}};
-  std::ofstream(log, std::ios::app) << line.dump() << "\n";
+  // Replace, not throw, should a message ever hold bytes that are not UTF-8.
+  std::ofstream(log, std::ios::app)
+      << line.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
 }
 
 // `sprout ARGS` refuses the input `what` as bad input and leaves no out.json behind in `dir`.

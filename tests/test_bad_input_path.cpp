@@ -62,7 +62,7 @@ TEST_CASE("bad input: CSV path files") {
           // visit.
           {"a detour of 20 000 km",
            kStart + "1e7,100,300\n" + kTarget,
-           {"path", "limit of 10000000 check nodes"}},
+           {"path", "limit of 4000000 check nodes"}},
       },
       ".csv");
 }
@@ -72,7 +72,7 @@ TEST_CASE("bad input: JSON path files") {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   check_path_catalogue(
       {
-          {"malformed JSON", R"({"path": [[100, 100, 300],)", {"path", "not valid JSON"}},
+          {"malformed JSON in a path", R"({"path": [[100, 100, 300],)", {"path", "not valid JSON"}},
           {"no path array", R"({"cost": 1})", {"path", "\"path\" array"}},
           {"a path that is a number", R"({"path": 5})", {"path", "\"path\" array"}},
           {"a point of two numbers",
@@ -93,6 +93,17 @@ TEST_CASE("bad input: JSON path files") {
            {"path", "first point", "start"}},
       },
       ".json");
+}
+
+TEST_CASE("path check nodes: a detour just under the limit is still evaluated") {
+  // 2 x 1.9e6 m at threat_step 1 m: 3.8 million check nodes, under the 4 million of the limit.
+  TempDir dir;
+  const auto file = dir.write("detour.csv", kStart + "1.9e6,100,300\n" + kTarget);
+  const auto r = sprout::test::run_sprout(dir, eval_args(dir, file));
+  sprout::test::check_clean(r);
+  CAPTURE(r.err);
+  CHECK(r.code == 0);
+  CHECK(std::filesystem::exists(dir.file("out.json")));
 }
 
 TEST_CASE("bad input: path files that are missing, folders, or too large") {

@@ -1,36 +1,16 @@
 #pragma once
 // The one error type for bad user input: it names the field and the problem, so the command line
 // can print a single clear line and exit with code 2.
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sprout {
 
-// `text` with every control character written as an escape (\n, \t, \x01 ...). Field names and
-// problems quote the user's input (keys, strings, GDAL's messages); escaping keeps the error one
-// line whatever they hold.
-inline std::string one_line(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+// `text` fit for one line of a terminal: control characters written as escapes (\n, \t, \x01)
+// and bytes that are not UTF-8 as \xff. Field names and problems quote the user's input (keys,
+// strings, file names, GDAL's messages); escaping keeps every error one readable line.
+std::string one_line(const std::string& text);
 
 class InputError : public std::runtime_error {
  public:
