@@ -35,6 +35,9 @@ TEST_CASE("fuzz finding: DEMs whose layout would take gigabytes or minutes are r
   const std::vector<Case> cases = {
       {"finding-oom-27905-bands.tif", {"terrain.file", "27905 bands", "limit of 1000 bands"}},
       {"finding-slow-28516-bands.tif", {"terrain.file", "28516 bands", "limit of 1000 bands"}},
+      // 771 x 65532 pixels declared, hardly any stored: seconds under the sanitizers, refused as
+      // truncated.
+      {"finding-slow-50m-pixels.tif", {"terrain.file", "could not be read"}},
   };
   sprout::test::TempDir dir;
   for (const auto& c : cases) {
@@ -43,4 +46,17 @@ TEST_CASE("fuzz finding: DEMs whose layout would take gigabytes or minutes are r
     sprout::test::check_refused_by_every_command(
         dir, "fuzz finding " + c.file, dir.write("scenario.json", over_dem(dem)), c.words);
   }
+}
+
+TEST_CASE("fuzz finding: a path detour of 6 million check nodes is refused") {
+  // A 3000 km detour at threat_step 1 m: seconds to evaluate under the sanitizers. The limit of
+  // check nodes of a path was lowered from 10^7 to 4 * 10^6 to refuse it.
+  const auto path = finding("path", "finding-slow-6e6-check-nodes.csv");
+  REQUIRE(std::filesystem::exists(path));
+  sprout::test::TempDir dir;
+  sprout::test::check_cli_refuses(dir, "fuzz finding finding-slow-6e6-check-nodes.csv",
+                                  "eval paper --path " + sprout::test::quoted(path.string()) +
+                                      " --out " +
+                                      sprout::test::quoted(dir.file("out.json").string()),
+                                  {"path", "limit of 4000000 check nodes"});
 }

@@ -11,12 +11,13 @@
 
 namespace sprout {
 
-// No segment has more steps than this. A path that `sprout eval` accepts never reaches it (it has
-// at most kMaxPathCheckNodes nodes in all, path_io.hpp), nor does a straight line across a valid
-// scenario's box (scenario_validate.cpp); a seeder's or refiner's path that strays far out of the
-// box is checked more coarsely instead of for hours, and without an overflowing cast.
-inline constexpr std::size_t kMaxSegmentSteps = 10'000'000;
-inline constexpr std::size_t kMaxPathCheckNodes = 10'000'000;
+// A path `sprout eval` accepts has at most kMaxPathCheckNodes check nodes in all (path_io.hpp):
+// four times a straight line across the largest box a scenario may have (scenario_validate.cpp),
+// and about a second of evaluation. No segment has more steps than that either: a seeder's or
+// refiner's path that strays far out of the box is checked more coarsely there instead of for
+// hours, and without an overflowing cast.
+inline constexpr std::size_t kMaxPathCheckNodes = 4'000'000;
+inline constexpr std::size_t kMaxSegmentSteps = kMaxPathCheckNodes;
 
 // ceil(length / step), at least 1, as a double: it may be beyond any count (inf), and is 1 for a
 // NaN length.

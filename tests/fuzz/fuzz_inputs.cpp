@@ -1,7 +1,9 @@
 #include "fuzz_inputs.hpp"
 
 #include <cpl_conv.h>
+#include <cpl_error.h>
 #include <cpl_vsi.h>
+#include <gdal.h>
 
 #include <cmath>
 #include <memory>
@@ -35,6 +37,23 @@ void evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const 
   (void)evaluation_to_json(e).dump();
 }
 
+// Rasters of more values than this are not read. The reader handles them correctly (the normal
+// suite covers its limits with large files) but takes seconds under the sanitizers, which stalls
+// the fuzzer and looks like a hang.
+constexpr double kMaxFuzzedValues = 4.0 * 1024 * 1024;
+
+bool declares_large_raster(const std::string& file) {
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  GDALDatasetH dataset =
+      GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+  CPLPopErrorHandler();
+  if (dataset == nullptr) return false;
+  const double values = static_cast<double>(GDALGetRasterXSize(dataset)) *
+                        GDALGetRasterYSize(dataset) * GDALGetRasterCount(dataset);
+  GDALClose(dataset);
+  return values > kMaxFuzzedValues;
+}
+
 const std::shared_ptr<const Scenario>& paper() {
   static const auto scenario = std::make_shared<const Scenario>(resolve_scenario("paper"));
   return scenario;
@@ -48,6 +67,7 @@ void configure_gdal() {
     CPLSetConfigOption("GDAL_CACHEMAX", "64");  // MB; the default is 5 % of the machine's memory
     CPLSetConfigOption("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR");
     CPLSetConfigOption("GDAL_HTTP_TIMEOUT", "1");  // should a VRT name a URL
+    GDALAllRegister();
   });
 }
 
@@ -91,6 +111,10 @@ void dem_input(const std::string& bytes) {
       file.c_str(), reinterpret_cast<GByte*>(const_cast<char*>(bytes.data())), bytes.size(), FALSE);
   require(handle != nullptr, "GDAL makes an in-memory file");
   VSIFCloseL(handle);
+  if (declares_large_raster(file)) {
+    VSIUnlink(file.c_str());
+    return;
+  }
   for (const bool file_order : {true, false}) {
     DemSpec spec;
     spec.file = file;
