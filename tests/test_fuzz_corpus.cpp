@@ -1,6 +1,7 @@
 // The fuzzers' corpora replayed in the normal suite: every seed, and every input a fuzzer once
-// crashed on (kept as tests/fuzz/corpus/<target>/finding-*), must be accepted or refused as bad
-// input, never crash or throw anything else. Runs under the sanitizers too (scripts/test).
+// crashed on or stalled on (tests/fuzz/corpus/<target>/finding-*, slow-*), must be accepted or
+// refused as bad input, never crash or throw anything else. Runs under the sanitizers too
+// (scripts/test).
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "sprout/check_nodes.hpp"
 #include "sprout/evaluation_json.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/objective.hpp"
@@ -28,8 +29,22 @@ void require(bool property, const char* what) {
   if (!property) throw std::logic_error(what);
 }
 
+// Paths of more check nodes than this are not evaluated. Their evaluation is the same code as a
+// short path's, looped longer, and the coverage instrumentation makes each node cost a
+// microsecond or two: a path at the limit of sprout eval would take seconds and look like a hang.
+constexpr double kMaxFuzzedCheckNodes = 1 << 18;
+
+double check_nodes(const Scenario& s, const Waypoints& path) {
+  double nodes = 0;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    nodes += segment_steps((path[j + 1] - path[j]).norm(), s.evaluation.threat_step) + 1;
+  }
+  return nodes;
+}
+
 // The evaluation the command line would report; its JSON must be writable.
 void evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const Waypoints& path) {
+  if (check_nodes(*scenario, path) > kMaxFuzzedCheckNodes) return;
   const Objective objective(scenario);
   const Evaluation e = objective.evaluate(path);
   // (A feasible path may still cost +inf: huge weights overflow, which is the user's business.)

@@ -12,7 +12,8 @@
 namespace sprout::fuzz {
 
 // JSON text as a scenario file: parsed, built and validated (sprout validate); when accepted, its
-// straight line is evaluated (sprout eval --straight) and its JSON form must parse back.
+// straight line is evaluated (sprout eval --straight) and its JSON form must parse back. Paths of
+// more than 2^18 check nodes are parsed and checked but not evaluated (see fuzz_inputs.cpp).
 void scenario_input(const std::string& text);
 
 // The text of a path file, CSV or JSON (sprout eval paper --path FILE): parsed; when its ends are
