@@ -35,6 +35,8 @@ TEST_CASE("fuzz finding: DEMs whose layout would take gigabytes or minutes are r
   const std::vector<Case> cases = {
       {"finding-oom-27905-bands.tif", {"terrain.file", "27905 bands", "limit of 1000 bands"}},
       {"finding-slow-28516-bands.tif", {"terrain.file", "28516 bands", "limit of 1000 bands"}},
+      // 65535 bands of 3 x 20 pixels: few values, but each open builds 65535 band objects.
+      {"finding-slow-65535-bands.tif", {"terrain.file", "65535 bands", "limit of 1000 bands"}},
       // 771 x 65532 pixels declared, hardly any stored: seconds under the sanitizers, refused as
       // truncated.
       {"finding-slow-50m-pixels.tif", {"terrain.file", "could not be read"}},

@@ -52,10 +52,11 @@ void evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const 
   (void)evaluation_to_json(e).dump();
 }
 
-// Rasters of more values than this are not read. The reader handles them correctly (the normal
-// suite covers its limits with large files) but takes seconds under the sanitizers, which stalls
-// the fuzzer and looks like a hang.
+// Rasters of more values or bands than this are not read. The reader handles them correctly (the
+// normal suite covers its limits with large files) but takes seconds under the sanitizers, which
+// stalls the fuzzer and looks like a hang.
 constexpr double kMaxFuzzedValues = 4.0 * 1024 * 1024;
+constexpr int kMaxFuzzedBands = 1000;  // the reader's own limit
 
 bool declares_large_raster(const std::string& file) {
   CPLPushErrorHandler(CPLQuietErrorHandler);
@@ -63,10 +64,11 @@ bool declares_large_raster(const std::string& file) {
       GDALOpenEx(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
   CPLPopErrorHandler();
   if (dataset == nullptr) return false;
-  const double values = static_cast<double>(GDALGetRasterXSize(dataset)) *
-                        GDALGetRasterYSize(dataset) * GDALGetRasterCount(dataset);
+  const int bands = GDALGetRasterCount(dataset);
+  const double values =
+      static_cast<double>(GDALGetRasterXSize(dataset)) * GDALGetRasterYSize(dataset) * bands;
   GDALClose(dataset);
-  return values > kMaxFuzzedValues;
+  return values > kMaxFuzzedValues || bands > kMaxFuzzedBands;
 }
 
 const std::shared_ptr<const Scenario>& paper() {
