@@ -34,6 +34,7 @@ int run_eval(const EvalOptions& o) {
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);
   require_endpoints(*scenario, path);
+  require_check_node_budget(*scenario, path);
   const auto objective = make_objective(scenario, o.overrides);
   const Evaluation evaluation = objective->evaluate(path);
   nlohmann::json report = evaluation_to_json(evaluation);

@@ -23,6 +23,8 @@ constexpr const char* kFileField = "terrain.file";
 constexpr const char* kCellSizeField = "terrain.cell_size";
 // A larger raster is almost certainly not a path-planning map, and would take gigabytes to read.
 constexpr double kMaxPixels = 100e6;
+// Band 1 is read; a file of thousands of bands is no DEM, and GDAL is slow to read it.
+constexpr double kMaxBands = 1000;
 
 void register_gdal_drivers() {
   static std::once_flag registered;
@@ -102,6 +104,32 @@ void require_usable_size(const std::string& file, int cols, int rows) {
   }
 }
 
+// What GDAL allocates to read band 1 follows the file's layout, not just its size: a block holds
+// every band of a pixel-interleaved file, and a corrupt header can declare blocks far larger than
+// the raster. Both are refused before GDAL allocates gigabytes (found by fuzzing the reader).
+void require_usable_layout(GDALDataset& dataset, const std::string& file, int cols, int rows) {
+  const double bands = dataset.GetRasterCount();
+  const double pixels = static_cast<double>(cols) * static_cast<double>(rows);
+  if (bands > kMaxBands) {
+    fail(kFileField, quoted(file) + " has " + text(bands) +
+                         " bands, more than the limit of 1000 bands (a DEM has one)");
+  }
+  if (pixels * bands > kMaxPixels) {
+    fail(kFileField, quoted(file) + " holds " + text(bands) + " bands of " + std::to_string(cols) +
+                         " x " + std::to_string(rows) +
+                         " pixels, more than the limit of 100 million values");
+  }
+  int block_cols = 0, block_rows = 0;
+  dataset.GetRasterBand(1)->GetBlockSize(&block_cols, &block_rows);
+  const double block = static_cast<double>(block_cols) * static_cast<double>(block_rows);
+  // A tile may overhang a small raster (256 x 256 tiles on a 3 x 3 map), never by this much.
+  constexpr double kTileSlack = 4096.0 * 4096.0;
+  if (block > std::max(pixels, kTileSlack)) {
+    fail(kFileField, quoted(file) + " declares blocks of " + std::to_string(block_cols) + " x " +
+                         std::to_string(block_rows) + " pixels, larger than the raster (corrupt?)");
+  }
+}
+
 // The band's no-data value as the float the cells hold. A float band's no-data is often written
 // as text that misses FLT_MAX by a rounding (-3.402823e+38); such a value means FLT_MAX itself.
 float no_data_marker(double no_data) {
@@ -125,6 +153,7 @@ void zero_no_data(GDALRasterBand& band, std::vector<float>& heights) {
 Raster read_band_1(GDALDataset& dataset, const std::string& file) {
   const int cols = dataset.GetRasterXSize(), rows = dataset.GetRasterYSize();
   require_usable_size(file, cols, rows);
+  require_usable_layout(dataset, file, cols, rows);
   Raster raster;
   raster.rows = static_cast<std::size_t>(rows);
   raster.cols = static_cast<std::size_t>(cols);
@@ -167,6 +196,9 @@ HeightField place_in_file_order(Raster raster, const DemSpec& spec) {
 // The geotransform maps pixel (col, row) to (gt0 + col*gt1 + row*gt2, gt3 + col*gt4 + row*gt5).
 // Only an unrotated, square-pixelled, west-to-east one maps onto a HeightField.
 void require_plain_geotransform(const double (&gt)[6], const std::string& file) {
+  if (!std::all_of(gt, gt + 6, [](double v) { return std::isfinite(v); })) {
+    fail_georeference(file, "has a georeference that is not finite");
+  }
   if (gt[2] != 0 || gt[4] != 0) fail_georeference(file, "has a rotated georeference");
   if (!(gt[1] > 0)) fail_georeference(file, "has pixels that run east to west");
   const double width = std::fabs(gt[1]), height = std::fabs(gt[5]);
@@ -201,6 +233,10 @@ HeightField place_by_georeference(GDALDataset& dataset, Raster raster, const std
   if (gt[5] < 0) {
     origin_y = gt[3] + (static_cast<double>(raster.rows) - 0.5) * gt[5];
     flip_rows(raster);
+  }
+  // Finite parts can still overflow (a pixel of 1e308 m).
+  if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+    fail_georeference(file, "has a georeference beyond the range of numbers");
   }
   return HeightField(raster.rows, raster.cols, gt[1], origin_x, origin_y,
                      std::move(raster.heights));
