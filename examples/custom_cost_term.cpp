@@ -1,5 +1,5 @@
 // Using sprout's objective from C++: evaluate a path, change a weight, add a cost term of your own
-// (with its gradient checked by sprout's gradient checker). Built as build/bin/example_custom_term.
+// (with its gradient checked by sprout's gradient checker). Built as build/bin/example_custom_cost_term.
 #include <cmath>
 #include <iostream>
 #include <memory>
