@@ -14,8 +14,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SPROUT_WERROR "Treat compiler warnings as errors" ON)
 option(SPROUT_BUILD_TESTS "Build the doctest suite" ON)
 option(SPROUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Shared by default: a plugin loaded by `--plugin`, the Python module and the command line then
+# share one copy of sprout in the process (docs/embedding.md). OFF builds static libraries, which
+# the installed package supports too.
+option(BUILD_SHARED_LIBS "Build sprout's libraries as shared libraries" ON)
+include(GNUInstallDirs)
 
-# Every sprout target links this for one consistent set of warnings.
+# Every sprout target links this for one consistent set of warnings (as $<BUILD_INTERFACE:...>
+# where a static library would otherwise export it).
 add_library(sprout_warnings INTERFACE)
 target_compile_options(sprout_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${SPROUT_WERROR}>:-Werror>)
@@ -35,3 +41,4 @@ if(SPROUT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(examples)
+add_subdirectory(cmake)

@@ -2,3 +2,6 @@
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
 target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine CLI11::CLI11 sprout_warnings)
+file(RELATIVE_PATH SPROUT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(sprout PROPERTIES INSTALL_RPATH "$ORIGIN/${SPROUT_BIN_TO_LIB}")
+install(TARGETS sprout)

@@ -2,11 +2,25 @@
 file(GLOB SPROUT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/*.cpp)
 add_library(sprout_core ${SPROUT_CORE_SOURCES})
 add_library(sprout::core ALIAS sprout_core)
-set_target_properties(sprout_core PROPERTIES OUTPUT_NAME sprout_core POSITION_INDEPENDENT_CODE ON)
-target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+set_target_properties(sprout_core PROPERTIES OUTPUT_NAME sprout_core EXPORT_NAME core
+                      POSITION_INDEPENDENT_CODE ON INSTALL_RPATH "$ORIGIN")
+target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # GeographicLib places the local frame on the Earth for mission files (geo_reference.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 target_link_libraries(sprout_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB sprout_warnings)
+  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB $<BUILD_INTERFACE:sprout_warnings>)
+
+# kVersion is what a plugin is checked against; it must be the project's version.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/version.hpp SPROUT_VERSION_LINE REGEX "kVersion")
+if(NOT SPROUT_VERSION_LINE MATCHES "\"${PROJECT_VERSION}\"")
+  message(FATAL_ERROR "lib/sprout/version.hpp (${SPROUT_VERSION_LINE}) does not say "
+                      "${PROJECT_VERSION}, the version in CMakeLists.txt")
+endif()
+
+install(TARGETS sprout_core EXPORT sproutTargets)
+# Every core header is public: none includes GDAL, GeographicLib, NLopt or Ipopt.
+install(DIRECTORY sprout/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sprout FILES_MATCHING
+        PATTERN "*.hpp")

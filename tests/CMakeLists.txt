@@ -35,3 +35,15 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_compile_definitions(sprout_bench_plant_growth PRIVATE
                              SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The installed package: `cmake --install` this build into a prefix under the build folder, then
+# configure, build and run the consumer project tests/cmake_export against it alone.
+add_test(NAME package.cmake_export
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DPYTHON=${SPROUT_PYTHON_EXECUTABLE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)
+set_tests_properties(package.cmake_export PROPERTIES
+  PASS_REGULAR_EXPRESSION "consumer: OK" FAIL_REGULAR_EXPRESSION "CMake Error")

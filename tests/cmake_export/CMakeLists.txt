@@ -1,0 +1,13 @@
+# A project outside sprout that uses the installed package, as a user's would
+# (tests/cmake_export/run_consumer.cmake builds it against a fresh `cmake --install`).
+cmake_minimum_required(VERSION 3.20)
+project(sprout_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(sprout 0.1 REQUIRED)
+message(STATUS "sprout ${sprout_VERSION} from ${sprout_DIR}")
+
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE sprout::core sprout::plugins sprout::refine)
+target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)

@@ -1,0 +1,38 @@
+// A program built against the installed sprout package only: it evaluates the straight path of
+// the built-in scenario, plans with MSPGPP and NLopt, and checks what it gets.
+#include <cmath>
+#include <cstdio>
+
+#include "sprout/objective.hpp"
+#include "sprout/path_io.hpp"
+#include "sprout/planner.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
+#include "sprout/scenario_io.hpp"
+#include "sprout/version.hpp"
+
+int main() {
+  auto scenario = std::make_shared<const sprout::Scenario>(sprout::resolve_scenario("paper"));
+  auto objective = std::make_shared<const sprout::Objective>(scenario);
+  const sprout::Evaluation straight =
+      objective->evaluate(sprout::straight_path(*scenario, scenario->evaluation.samples));
+  std::printf("sprout %s: straight path %s, length %.1f m\n", sprout::kVersion,
+              straight.feasible ? "feasible" : "infeasible", straight.term("length"));
+
+  const sprout::SeederRegistry seeders = sprout::builtin_seeder_registry();
+  const sprout::RefinerRegistry refiners = sprout::builtin_refiner_registry();
+  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
+  const auto refiner =
+      refiners.create("nlopt:LD_SLSQP", refiners.default_options("nlopt:LD_SLSQP"));
+  sprout::PlanRequest request;
+  request.seeding = {/*seed=*/1, sprout::Budget{40, 0, 0}, /*candidates=*/2};
+  const sprout::PlanResult r =
+      sprout::plan_path({objective, sprout::SplineSpec{}}, *seeder, refiner.get(), request);
+  if (straight.feasible || !r.found() || !r.refinement) return 1;
+  const double seed_z = r.seeding.candidates.front().evaluation.total;
+  const double z = r.candidates.front().evaluation.total;
+  std::printf("mspgpp + nlopt:LD_SLSQP: seed Z %.2f, refined Z %.2f\n", seed_z, z);
+  if (!std::isfinite(z) || z > seed_z) return 1;
+  std::printf("consumer: OK\n");
+  return 0;
+}

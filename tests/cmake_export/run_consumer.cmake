@@ -1,0 +1,41 @@
+# CTest's package.cmake_export: install the build into WORK_DIR/prefix, then configure, build and
+# run the consumer project in SOURCE_DIR against that prefix alone. Every step must succeed.
+foreach(var BUILD_DIR SOURCE_DIR WORK_DIR CXX_COMPILER)
+  if(NOT ${var})
+    message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
+  endif()
+endforeach()
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${prefix} ${build})
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# No headers of the source tree or the build tree: only what was installed.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+run(${CMAKE_COMMAND} --build ${build} -j2)
+run(${build}/consumer)
+message(STATUS "${last_output}")
+
+# The installed Python module imports from the prefix (its run path finds the libraries there).
+file(GLOB modules ${prefix}/lib*/python*/site-packages/sprout*.so)
+if(PYTHON AND modules)
+  list(GET modules 0 module)
+  get_filename_component(site ${module} DIRECTORY)
+  # (No semicolons in the program: CMake would split it into list items.)
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON} -c
+      "import sprout\nprint('python: sprout', sprout.__version__, 'from', sprout.__file__)")
+  if(NOT last_output MATCHES "python: sprout [0-9]")
+    message(FATAL_ERROR "the installed Python module did not answer: ${last_output}")
+  endif()
+  message(STATUS "${last_output}")
+endif()
