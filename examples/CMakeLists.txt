@@ -1,9 +1,25 @@
-# Small programs that embed the library the way users will; each is run by a CTest test.
-add_executable(example_custom_cost_term custom_cost_term.cpp)
-target_link_libraries(example_custom_cost_term PRIVATE sprout::core sprout_warnings)
+# Small programs that embed the library the way users will (docs/embedding.md). Each is run by a
+# CTest test; each prints a last line starting "OK:" only when its own checks passed, and the
+# test requires that line, so a failed check fails the test.
+set(SPROUT_EXAMPLES evaluate_path custom_cost_term own_optimizer custom_seeder)
+foreach(example ${SPROUT_EXAMPLES})
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE sprout::core sprout_warnings)
+endforeach()
+target_link_libraries(example_custom_cost_term PRIVATE sprout::plugins sprout::refine)
+target_link_libraries(example_own_optimizer PRIVATE sprout::plugins NLopt::nlopt_cxx)
+target_link_libraries(example_custom_seeder PRIVATE sprout::plugins sprout::refine)
+
 if(SPROUT_BUILD_TESTS)
-  add_test(NAME example.custom_cost_term COMMAND example_custom_cost_term)
-  # The example prints the detour's cost with and without the user's term; both must appear.
-  set_tests_properties(example.custom_cost_term PROPERTIES
-    PASS_REGULAR_EXPRESSION "with climb_energy: Z = [0-9.]+ .*climb_energy = [0-9.]+")
+  foreach(example ${SPROUT_EXAMPLES})
+    add_test(NAME example.${example} COMMAND example_${example})
+  endforeach()
+  set_tests_properties(example.evaluate_path PROPERTIES PASS_REGULAR_EXPRESSION
+    "paper weights: .* ranks first.*\nOK: the ranking flips")
+  set_tests_properties(example.custom_cost_term PROPERTIES PASS_REGULAR_EXPRESSION
+    "gradient check: relative error [0-9.e+-]+.*plan with cruise_altitude: +Z = [0-9.]+.*\nOK: ")
+  set_tests_properties(example.own_optimizer PROPERTIES PASS_REGULAR_EXPRESSION
+    "NLopt LD_LBFGS: best feasible exact Z = [0-9.]+.*gradient descent: .*\nOK: ")
+  set_tests_properties(example.custom_seeder PROPERTIES PASS_REGULAR_EXPRESSION
+    "detour seeder: [0-9]+ iterations.*after refinement.*feasible yes.*\nOK: ")
 endif()

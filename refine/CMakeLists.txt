@@ -8,6 +8,8 @@ endif()
 if(NOT TARGET NLopt::nlopt_cxx)
   message(FATAL_ERROR "NLopt's C++ bindings (NLopt::nlopt_cxx, Debian libnlopt-cxx-dev) not found")
 endif()
+# Global: examples/own_optimizer hands sprout's objective to NLopt itself.
+set_target_properties(NLopt::nlopt_cxx PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 file(GLOB SPROUT_REFINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,0 +1,64 @@
+#pragma once
+// A seeder of the user's own: random detours. Each iteration bends the straight start-target
+// line sideways by a random amount and lifts it to a random cruise altitude, as the control
+// points of the problem's B-spline, and offers it. Crude, but it shows everything a seeder needs:
+// SeedRecorder keeps the budget, scores exactly, pools the best distinct candidates and records
+// the history; sprout::Rng makes it repeatable from the request's seed. Used by custom_seeder.cpp
+// and by the plugin (example_plugin.cpp).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "sprout/rng.hpp"
+#include "sprout/seed_recorder.hpp"
+#include "sprout/seeder_registry.hpp"
+
+class DetourSeeder final : public sprout::Seeder {
+ public:
+  DetourSeeder(double max_offset, double jitter) : max_offset_(max_offset), jitter_(jitter) {}
+
+  sprout::SeedResult seed(const sprout::Problem& problem,
+                          const sprout::SeedRequest& request) const override {
+    const sprout::Scenario& s = problem.scenario();
+    const std::size_t m = problem.spline.control_points;
+    const sprout::Vec3 along = s.target - s.start;
+    const sprout::Vec3 side = sprout::Vec3(-along.y(), along.x(), 0).normalized();
+    sprout::SeedRecorder recorder(problem, request);
+    sprout::Rng rng(request.seed);
+    while (recorder.may_continue()) {
+      const double offset = rng.uniform(-max_offset_, max_offset_);
+      const double cruise = rng.uniform(s.altitude.min, s.bounds.max.z());
+      sprout::Waypoints controls(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        const double t = static_cast<double>(k) / static_cast<double>(m - 1);
+        const double bend = std::sin(std::numbers::pi * t);  // 0 at both ends
+        sprout::Vec3 p = s.start + t * along + offset * bend * (1 + jitter_ * rng.normal()) * side;
+        p.z() += (cruise - p.z()) * bend;
+        controls[k] = p.cwiseMax(s.bounds.min).cwiseMin(s.bounds.max);
+      }
+      controls.front() = s.start;  // the ends are pinned
+      controls.back() = s.target;
+      recorder.offer_controls(controls);
+      recorder.end_iteration();
+    }
+    return recorder.finish();
+  }
+
+ private:
+  double max_offset_, jitter_;
+};
+
+// The registry entry: a name, a line of description, capabilities, named options with defaults
+// and ranges (what `--set name=value` sets), and the factory.
+inline sprout::SeederInfo detour_seeder_info() {
+  using sprout::OptionKind;
+  return {"detour",
+          "random sideways detours at a random cruise altitude (an example seeder)",
+          {"multi_candidate", "stochastic"},
+          {{"max_offset", "largest sideways bend, m", OptionKind::real, 400, 0, 5000},
+           {"jitter", "relative noise on each control point's bend", OptionKind::real, 0.2, 0, 1}},
+          [](const sprout::OptionValues& o) -> std::unique_ptr<sprout::Seeder> {
+            return std::make_unique<DetourSeeder>(o.real("max_offset"), o.real("jitter"));
+          }};
+}
