@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "plugin_options.hpp"
 #include "sprout/bench_report.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario_io.hpp"
@@ -27,6 +27,7 @@ struct BenchOptions {
   std::vector<std::string> settings;
   std::string out;
   std::string refine = "none";
+  std::vector<std::string> plugins;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -70,8 +71,11 @@ int run(const BenchOptions& o) {
   if (o.iterations < 1 || o.iterations > 10000000) {
     throw InputError("--iterations", "must be between 1 and 10000000");
   }
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = seeder_registry(o.plugins);
   BenchConfig config;
+  config.objective = [&o](std::shared_ptr<const Scenario> s) {
+    return objective_with_plugins(std::move(s), o.plugins);
+  };
   config.seeders = o.seeders.empty() ? registry.names() : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
   std::vector<OptionValues> options;
@@ -153,6 +157,7 @@ Command add_bench_command(CLI::App& app) {
                    "Also refine every run with this refiner (nlopt, ipopt, ...; default none)")
       ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
+  add_plugin_option(*command, o->plugins);
   return {command, [o] { return run(*o); }};
 }
 

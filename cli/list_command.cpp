@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "plugin_options.hpp"
 #include "sprout/objective.hpp"
 #include "sprout/scenario_io.hpp"
 
@@ -67,17 +67,31 @@ void print_registry(const Registry& registry, const char* heading) {
   std::cout << "\n";
 }
 
-// The cost terms of the paper's objective, with the built-in scenario's weights as defaults.
-nlohmann::json cost_terms_json() {
-  const Objective objective(std::make_shared<const Scenario>(resolve_scenario("paper")));
+// The cost terms of the paper's objective, with the built-in scenario's weights as defaults, and
+// those of the plugins (with "plugin": its name).
+nlohmann::json cost_terms_json(const std::vector<std::string>& plugins) {
+  const auto objective =
+      objective_with_plugins(std::make_shared<const Scenario>(resolve_scenario("paper")), plugins);
   nlohmann::json terms = nlohmann::json::array();
-  for (const auto& t : objective.terms()) {
+  for (const auto& t : objective->terms()) {
     terms.push_back({{"name", t.term->name()},
                      {"description", t.term->description()},
                      {"default_weight", t.weight},
                      {"min_weight", 0}});
+    for (const auto& p : load_plugins(plugins).terms()) {
+      if (p.term == t.term) terms.back()["plugin"] = p.plugin;
+    }
   }
   return terms;
+}
+
+nlohmann::json plugins_json(const std::vector<std::string>& files) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : load_plugins(files).plugins()) {
+    out.push_back(
+        {{"file", p.file}, {"name", p.name}, {"cost_terms", p.terms}, {"seeders", p.seeders}});
+  }
+  return out;
 }
 
 void print_cost_terms(const nlohmann::json& terms) {
@@ -86,7 +100,9 @@ void print_cost_terms(const nlohmann::json& terms) {
   for (const auto& t : terms) {
     std::cout << "  " << std::left << std::setw(10) << t.at("name").get<std::string>() << "weight "
               << std::setw(4) << t.at("default_weight").get<double>() << " [0, inf)  "
-              << t.at("description").get<std::string>() << "\n";
+              << t.at("description").get<std::string>()
+              << (t.contains("plugin") ? " (plugin " + t.at("plugin").get<std::string>() + ")" : "")
+              << "\n";
   }
 }
 
@@ -94,23 +110,26 @@ void print_cost_terms(const nlohmann::json& terms) {
 
 Command add_list_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
+  auto plugins = std::make_shared<std::vector<std::string>>();
   auto* command = app.add_subcommand(
       "list", "List seeders and refiners with their options, and the cost terms");
   command->add_flag("--json", *json, "Print as JSON");
-  return {command, [json] {
-            const SeederRegistry seeders = builtin_seeder_registry();
+  add_plugin_option(*command, *plugins);
+  return {command, [json, plugins] {
+            const SeederRegistry seeders = seeder_registry(*plugins);
             const RefinerRegistry refiners = builtin_refiner_registry();
             if (*json) {
               emit_json({{"seeders", registry_json(seeders)},
                          {"refiners", registry_json(refiners)},
-                         {"cost_terms", cost_terms_json()}},
+                         {"cost_terms", cost_terms_json(*plugins)},
+                         {"plugins", plugins_json(*plugins)}},
                         "");
             } else {
               print_registry(seeders, "seeders (sprout plan --seeder NAME --set option=value):");
               print_registry(refiners,
                              "refiners (sprout plan --refine NAME --set refine.option=value; "
                              "none to skip):");
-              print_cost_terms(cost_terms_json());
+              print_cost_terms(cost_terms_json(*plugins));
             }
             return 0;
           }};

@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "path_exports.hpp"
+#include "plugin_options.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "sprout/input_error.hpp"
@@ -146,7 +146,7 @@ std::string plan_figure(const Scenario& s, const PlanResult& r, const std::strin
 
 int run_plan(const PlanOptions& o) {
   check_ranges(o);
-  const SeederRegistry registry = builtin_seeder_registry();
+  const SeederRegistry registry = seeder_registry(o.overrides.plugins);
   const RefinerRegistry refiners = builtin_refiner_registry();
   OptionValues options = registry.default_options(o.seeder);
   const bool refining = o.refine != "none";

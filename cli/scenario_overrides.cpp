@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "plugin_options.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario_io.hpp"
 
@@ -34,6 +35,7 @@ void add_scenario_overrides(CLI::App& command, ScenarioOverrides& o) {
   command.add_option("--weight", o.weight,
                      "name=value: the weight of one cost term, e.g. threat=2 (repeatable)");
   command.add_option("--samples", o.samples, "Waypoints N of a path (default: the scenario's)");
+  add_plugin_option(command, o.plugins);
 }
 
 std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
@@ -50,7 +52,7 @@ std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
 
 std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenario,
                                           const ScenarioOverrides& o) {
-  auto objective = std::make_shared<Objective>(std::move(scenario));
+  auto objective = objective_with_plugins(std::move(scenario), o.plugins);
   if (!o.weights.empty()) {
     std::vector<std::string> parts;
     std::stringstream text(o.weights);

@@ -10,6 +10,10 @@ target_link_libraries(example_custom_cost_term PRIVATE sprout::plugins sprout::r
 target_link_libraries(example_own_optimizer PRIVATE sprout::plugins NLopt::nlopt_cxx)
 target_link_libraries(example_custom_seeder PRIVATE sprout::plugins sprout::refine)
 
+# The plugin: the climb-energy term and the detour seeder, for `sprout plan --plugin FILE`.
+add_library(sprout_example_plugin MODULE example_plugin.cpp)
+target_link_libraries(sprout_example_plugin PRIVATE sprout::core sprout_warnings)
+
 if(SPROUT_BUILD_TESTS)
   foreach(example ${SPROUT_EXAMPLES})
     add_test(NAME example.${example} COMMAND example_${example})

@@ -9,9 +9,10 @@ target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 # GeographicLib places the local frame on the Earth for mission files (geo_reference.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+# ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp).
 target_link_libraries(sprout_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB $<BUILD_INTERFACE:sprout_warnings>)
+  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:sprout_warnings>)
 
 # kVersion is what a plugin is checked against; it must be the project's version.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/version.hpp SPROUT_VERSION_LINE REGEX "kVersion")

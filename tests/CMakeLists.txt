@@ -36,6 +36,18 @@ if(SPROUT_BUILD_BENCHMARKS)
                              SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Plugins: the example plugin (examples/) must load; these must be refused (test_plugins.cpp).
+foreach(fault wrong_version no_entry duplicate_term)
+  add_library(sprout_test_plugin_${fault} MODULE plugins/faulty_plugin.cpp)
+  target_compile_definitions(sprout_test_plugin_${fault} PRIVATE SPROUT_TEST_FAULT_${fault})
+  target_link_libraries(sprout_test_plugin_${fault} PRIVATE sprout::core sprout_warnings)
+  add_dependencies(sprout_tests sprout_test_plugin_${fault})
+endforeach()
+add_dependencies(sprout_tests sprout_example_plugin)
+# Only the plugin suites need the paths (a definition on the whole target would rebuild them all).
+set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\";SPROUT_TEST_PLUGIN_DIR=\"$<TARGET_FILE_DIR:sprout_test_plugin_no_entry>\"")
+
 # The installed package: `cmake --install` this build into a prefix under the build folder, then
 # configure, build and run the consumer project tests/cmake_export against it alone.
 add_test(NAME package.cmake_export

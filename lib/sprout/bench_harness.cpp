@@ -67,7 +67,9 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
     seeders.push_back(registry.create(config.seeders[k], options.at(k)));
   }
   for (const auto& scenario : config.scenarios) {
-    const Problem problem{std::make_shared<const Objective>(scenario), config.spline};
+    const Problem problem{
+        config.objective ? config.objective(scenario) : std::make_shared<const Objective>(scenario),
+        config.spline};
     for (std::size_t k = 0; k < seeders.size(); ++k) {
       const std::size_t first = result.runs.size();
       std::vector<BenchRun> refined_runs;

@@ -1,0 +1,33 @@
+#include "plugin_options.hpp"
+
+#include "builtin_seeders.hpp"
+
+namespace sprout::cli {
+
+void add_plugin_option(CLI::App& command, std::vector<std::string>& files) {
+  command.add_option("--plugin", files,
+                     "Load a plugin (shared library) that adds cost terms or seeders (repeatable)");
+}
+
+const PluginSet& load_plugins(const std::vector<std::string>& files) {
+  // One set per process: a command that needs the plugins twice (its registry and its objective)
+  // loads and registers them once.
+  static PluginSet plugins;
+  for (const auto& file : files) plugins.load(file);
+  return plugins;
+}
+
+SeederRegistry seeder_registry(const std::vector<std::string>& plugins) {
+  SeederRegistry registry = builtin_seeder_registry();
+  load_plugins(plugins).add_seeders_to(registry);
+  return registry;
+}
+
+std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,
+                                                  const std::vector<std::string>& plugins) {
+  auto objective = std::make_shared<Objective>(std::move(scenario));
+  load_plugins(plugins).add_terms_to(*objective);
+  return objective;
+}
+
+}  // namespace sprout::cli

@@ -1,0 +1,30 @@
+#pragma once
+// --plugin FILE (repeatable) for plan, eval, bench and list: shared libraries that add cost terms
+// and seeders (sprout/plugin.hpp). Each command builds its seeder registry and objective through
+// these helpers, so that a plugin's terms and seeders appear wherever the built-in ones do.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sprout/objective.hpp"
+#include "sprout/plugin_set.hpp"
+#include "sprout/seeder_registry.hpp"
+
+namespace sprout::cli {
+
+void add_plugin_option(CLI::App& command, std::vector<std::string>& files);
+
+// The process's plugins with these files loaded (each file once, however often it is asked
+// for). Throws InputError("--plugin", ...) for a file that cannot be loaded.
+const PluginSet& load_plugins(const std::vector<std::string>& files);
+
+// The built-in seeders, then those of the plugins.
+SeederRegistry seeder_registry(const std::vector<std::string>& plugins);
+
+// The scenario's objective (Z1..Z4 with its weights) plus the plugins' cost terms.
+std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,
+                                                  const std::vector<std::string>& plugins);
+
+}  // namespace sprout::cli
