@@ -14,6 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SPROUT_WERROR "Treat compiler warnings as errors" ON)
 option(SPROUT_BUILD_TESTS "Build the doctest suite" ON)
 option(SPROUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SPROUT_BUILD_PYTHON "Build the Python module when pybind11 and Python 3 are found" ON)
 # Shared by default: a plugin loaded by `--plugin`, the Python module and the command line then
 # share one copy of sprout in the process (docs/embedding.md). OFF builds static libraries, which
 # the installed package supports too.
@@ -35,6 +36,9 @@ add_subdirectory(lib)
 add_subdirectory(plugins)
 add_subdirectory(refine)
 add_subdirectory(cli)
+if(SPROUT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SPROUT_BUILD_TESTS)
   enable_testing()

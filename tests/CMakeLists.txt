@@ -48,6 +48,17 @@ add_dependencies(sprout_tests sprout_example_plugin)
 set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS
   "SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\";SPROUT_TEST_PLUGIN_DIR=\"$<TARGET_FILE_DIR:sprout_test_plugin_no_entry>\"")
 
+# The Python module (python/): unit checks, scipy.optimize from an MSPGPP seed, plugins. Plain
+# unittest scripts run by the interpreter the module was built for.
+if(SPROUT_PYTHON_MODULE_DIR)
+  foreach(suite module scipy plugins)
+    add_test(NAME python.${suite}
+             COMMAND ${SPROUT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SPROUT_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SPROUT_CLI=$<TARGET_FILE:sprout>;SPROUT_EXAMPLE_PLUGIN=$<TARGET_FILE:sprout_example_plugin>;SPROUT_TEST_PLUGIN_DIR=$<TARGET_FILE_DIR:sprout_test_plugin_wrong_version>")
+  endforeach()
+endif()
+
 # The installed package: `cmake --install` this build into a prefix under the build folder, then
 # configure, build and run the consumer project tests/cmake_export against it alone.
 add_test(NAME package.cmake_export

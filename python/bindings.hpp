@@ -1,0 +1,33 @@
+#pragma once
+// The pieces of the `sprout` module, one file each, and the handles Python holds: a scenario is
+// shared and immutable, an objective shared and mutable (its weights), so that a FlatObjective
+// or a plan sees the weights the user set last.
+#include <pybind11/pybind11.h>
+
+#include <memory>
+
+#include "sprout/objective.hpp"
+#include "sprout/plugin_set.hpp"
+
+namespace sprout::python {
+
+namespace py = pybind11;
+
+struct PyScenario {
+  std::shared_ptr<const Scenario> scenario;
+};
+
+struct PyObjective {
+  std::shared_ptr<Objective> objective;
+};
+
+// The plugins load_plugin() loaded in this process; objectives made afterwards get their terms,
+// plan() their seeders.
+PluginSet& module_plugins();
+
+void bind_scenario(py::module_& m);
+void bind_objective(py::module_& m);
+void bind_flat_objective(py::module_& m);
+void bind_plan(py::module_& m);
+
+}  // namespace sprout::python

@@ -1,0 +1,85 @@
+// sprout.Scenario, load_scenario, scenario_from_dict, builtin_scenarios.
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "sprout/input_error.hpp"
+#include "sprout/path_io.hpp"
+#include "sprout/scenario_io.hpp"
+
+namespace sprout::python {
+namespace {
+
+constexpr std::size_t kMaxSamples = 100000;  // as the scenario file's evaluation.samples
+
+PyScenario with_samples(Scenario s, std::optional<std::size_t> samples) {
+  if (samples) {
+    if (*samples < 2 || *samples > kMaxSamples) {
+      throw InputError("samples", "must be between 2 and " + std::to_string(kMaxSamples));
+    }
+    s.evaluation.samples = *samples;
+  }
+  return {std::make_shared<const Scenario>(std::move(s))};
+}
+
+py::array_t<double> point(const Vec3& p) {
+  return to_array(std::vector<double>{p.x(), p.y(), p.z()});
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  py::class_<PyScenario>(m, "Scenario", "A validated planning scenario (docs/scenario-format.md)")
+      .def_property_readonly("name", [](const PyScenario& s) { return s.scenario->name; })
+      .def_property_readonly("start", [](const PyScenario& s) { return point(s.scenario->start); })
+      .def_property_readonly("target",
+                             [](const PyScenario& s) { return point(s.scenario->target); })
+      .def_property_readonly(
+          "bounds",
+          [](const PyScenario& s) {
+            return py::make_tuple(point(s.scenario->bounds.min), point(s.scenario->bounds.max));
+          },
+          "(lower, upper) corners of the box, m")
+      .def_property_readonly(
+          "samples", [](const PyScenario& s) { return s.scenario->evaluation.samples; },
+          "waypoints N of a path (evaluation.samples)")
+      .def(
+          "straight_path",
+          [](const PyScenario& s, std::optional<std::size_t> count) {
+            return to_array(
+                straight_path(*s.scenario, count.value_or(s.scenario->evaluation.samples)));
+          },
+          py::arg("count") = py::none(), "The straight start-target line as an (n, 3) array")
+      .def(
+          "ground",
+          [](const PyScenario& s, double x, double y) { return s.scenario->ground(x, y); },
+          py::arg("x"), py::arg("y"), "Terrain height under (x, y), m (0 without terrain)")
+      .def(
+          "to_dict", [](const PyScenario& s) { return to_python(scenario_to_json(*s.scenario)); },
+          "The complete scenario document, defaults written out")
+      .def("__repr__", [](const PyScenario& s) {
+        return "<sprout.Scenario '" + s.scenario->name + "', " +
+               std::to_string(s.scenario->threats.size()) + " threats>";
+      });
+
+  m.def(
+      "load_scenario",
+      [](const std::string& file_or_name, std::optional<std::size_t> samples) {
+        return with_samples(resolve_scenario(file_or_name), samples);
+      },
+      py::arg("file_or_name"), py::arg("samples") = py::none(),
+      "A scenario file, or the name of a built-in scenario ('paper'); samples overrides N");
+  m.def(
+      "scenario_from_dict",
+      [](const py::dict& document, const std::string& base_dir,
+         std::optional<std::size_t> samples) {
+        return with_samples(parse_scenario(to_json(document), base_dir), samples);
+      },
+      py::arg("document"), py::arg("base_dir") = ".", py::arg("samples") = py::none(),
+      "A scenario from its JSON document as a dict; terrain files resolve against base_dir");
+  m.def("builtin_scenarios", &builtin_scenario_names, "The names of the built-in scenarios");
+}
+
+}  // namespace sprout::python

@@ -1,0 +1,223 @@
+"""The sprout Python module: scenarios, exact evaluation, the flat objective and its gradient,
+plan() as the same pipeline as `sprout plan`. Run by CTest with PYTHONPATH at the built module
+and SPROUT_CLI naming the sprout binary."""
+import json
+import os
+import subprocess
+import threading
+import time
+import unittest
+
+import numpy as np
+
+import sprout
+
+
+def central_differences(f, x, step=1e-6):
+    g = np.zeros_like(x)
+    for i in range(len(x)):
+        h = step * max(1.0, abs(x[i]))
+        up, down = x.copy(), x.copy()
+        up[i] += h
+        down[i] -= h
+        g[i] = (f(up) - f(down)) / (2 * h)
+    return g
+
+
+def sprout_cli(*args):
+    """stdout of the sprout command as JSON."""
+    out = subprocess.run([os.environ["SPROUT_CLI"], *args], check=True, capture_output=True,
+                         text=True).stdout
+    return json.loads(out)
+
+
+# A detour north of the threats (feasible on the paper scenario), as 5 control points.
+DETOUR = np.array([[100, 100, 300], [150, 450, 320], [450, 700, 330], [700, 800, 280],
+                   [850, 750, 250]], dtype=float)
+
+
+class ScenarioTest(unittest.TestCase):
+    def test_builtin_scenario(self):
+        s = sprout.load_scenario("paper")
+        self.assertEqual(s.name, "paper")
+        self.assertEqual(s.samples, 100)
+        np.testing.assert_array_equal(s.start, [100, 100, 300])
+        np.testing.assert_array_equal(s.target, [850, 750, 250])
+        lower, upper = s.bounds
+        np.testing.assert_array_equal(upper, [1045, 879, 400])
+        self.assertIn("paper", sprout.builtin_scenarios())
+        self.assertEqual(s.to_dict()["threats"][0]["center"], [400, 450, 300])
+        self.assertGreater(s.ground(500, 400), 0)  # generated hills
+        self.assertEqual(sprout.load_scenario("paper", samples=40).samples, 40)
+
+    def test_bad_input_is_a_value_error_naming_the_field(self):
+        with self.assertRaises(ValueError) as caught:
+            sprout.scenario_from_dict({"uav": {"sped": 20}})
+        self.assertIn("uav.sped", str(caught.exception))
+        self.assertIsInstance(caught.exception, sprout.InputError)
+        with self.assertRaisesRegex(ValueError, "samples"):
+            sprout.load_scenario("paper", samples=1)
+        with self.assertRaisesRegex(ValueError, "no-such-scenario"):
+            sprout.load_scenario("no-such-scenario")
+
+
+class ObjectiveTest(unittest.TestCase):
+    def setUp(self):
+        self.scenario = sprout.load_scenario("paper")
+        self.objective = sprout.Objective(self.scenario)
+
+    def test_evaluate_matches_sprout_eval(self):
+        straight = self.scenario.straight_path()
+        self.assertEqual(straight.shape, (100, 3))
+        e = self.objective.evaluate(straight)
+        cli = sprout_cli("eval", "paper", "--straight")
+        self.assertFalse(e["feasible"])
+        self.assertEqual(e["total"], float("inf"))
+        self.assertEqual(e["infeasible"][0]["reason"], "threat_collision")
+        for name in ("length", "altitude", "threat", "maneuver"):
+            self.assertAlmostEqual(e["terms"][name], cli["cost"][name], places=9)
+        self.assertEqual(e["safety"], cli["safety"])
+        self.assertAlmostEqual(e["terms"]["length"], np.linalg.norm(
+            self.scenario.target - self.scenario.start), places=6)
+
+    def test_weights_change_the_total_by_the_weighted_term(self):
+        f = sprout.FlatObjective(self.objective, len(DETOUR))
+        path = f.path(f.to_vector(DETOUR))
+        e = self.objective.evaluate(path)
+        self.assertTrue(e["feasible"])
+        self.objective.set_weight("threat", 3.0)
+        self.assertEqual(self.objective.weight("threat"), 3.0)
+        self.assertEqual(self.objective.weights["threat"], 3.0)
+        self.assertAlmostEqual(self.objective.total(path), e["total"] + 2.0 * e["terms"]["threat"],
+                               places=6)
+        mine = sprout.Objective(self.scenario, weights={"length": 2})
+        self.assertAlmostEqual(mine.total(path), e["total"] + e["terms"]["length"], places=6)
+        with self.assertRaisesRegex(ValueError, "no cost term"):
+            self.objective.set_weight("lenght", 1)
+
+    def test_bad_paths_are_refused(self):
+        with self.assertRaisesRegex(ValueError, r"path.*\(n, 3\).*\(4,\)"):
+            self.objective.evaluate(np.zeros(4))
+        with self.assertRaisesRegex(ValueError, "at least 2"):
+            self.objective.evaluate(np.zeros((1, 3)))
+
+    def test_surrogate_gradient_in_the_waypoints(self):
+        f = sprout.FlatObjective(self.objective, len(DETOUR))
+        path = f.path(f.to_vector(DETOUR))
+        value, grad = self.objective.surrogate(path)
+        self.assertEqual(grad.shape, path.shape)
+        e = self.objective.evaluate(path)
+        self.assertLess(abs(value - e["total"]) / e["total"], 0.01)  # within 1 % when feasible
+        j = 37
+        numeric = central_differences(
+            lambda p: self.objective.surrogate(np.vstack([path[:j], p, path[j + 1:]]))[0],
+            path[j].copy())
+        np.testing.assert_allclose(grad[j], numeric, rtol=1e-4, atol=1e-6)
+
+
+class FlatObjectiveTest(unittest.TestCase):
+    def setUp(self):
+        self.objective = sprout.Objective(sprout.load_scenario("paper"))
+        self.f = sprout.FlatObjective(self.objective, control_points=5, degree=3)
+        self.x = self.f.to_vector(DETOUR)
+
+    def test_shape_of_things(self):
+        f = self.f
+        self.assertEqual(f.dimension, 9)
+        self.assertEqual((f.control_point_count, f.degree, f.samples), (5, 3, 100))
+        np.testing.assert_array_equal(self.x, DETOUR[1:-1].ravel())
+        np.testing.assert_array_equal(f.control_points(self.x), DETOUR)
+        path = f.path(self.x)
+        self.assertEqual(path.shape, (100, 3))
+        np.testing.assert_array_equal(path[0], DETOUR[0])
+        np.testing.assert_array_equal(path[-1], DETOUR[-1])
+        lower, upper = f.bounds()
+        self.assertEqual(lower.shape, (9,))
+        self.assertTrue(np.all(lower <= self.x) and np.all(self.x <= upper))
+        with self.assertRaisesRegex(ValueError, "x: must be a 1-D array of 9"):
+            f.value(np.zeros(8))
+        with self.assertRaisesRegex(ValueError, "control_points"):
+            f.to_vector(DETOUR[:4])
+        with self.assertRaises(ValueError):
+            sprout.FlatObjective(self.objective, control_points=2)
+
+    def test_value_gradient_and_exact(self):
+        value, grad = self.f.value_and_gradient(self.x)
+        self.assertEqual(value, self.f.value(self.x))
+        self.assertEqual(value, self.f(self.x))
+        np.testing.assert_array_equal(grad, self.f.gradient(self.x))
+        numeric = central_differences(self.f.value, self.x)
+        self.assertLess(np.linalg.norm(grad - numeric) / np.linalg.norm(numeric), 1e-5)
+        e = self.f.evaluate(self.x)
+        self.assertTrue(e["feasible"])
+        self.assertEqual(e["total"], self.objective.total(self.f.path(self.x)))
+
+    def test_constraints_and_their_jacobian(self):
+        g, jac = self.f.constraints(self.x)
+        self.assertEqual(jac.shape, (len(g), 9))
+        self.assertTrue(np.all(g <= 0))  # the detour is feasible
+        numeric = central_differences(lambda x: self.f.constraints(x)[0][0], self.x)
+        np.testing.assert_allclose(jac[0], numeric, rtol=1e-4, atol=1e-6)
+        # A margin moves the threat and terrain rows up by itself, and no row down.
+        tighter, _ = self.f.constraints(self.x, margin=5.0)
+        self.assertAlmostEqual((tighter - g).max(), 5.0, places=6)
+        self.assertGreaterEqual((tighter - g).min(), 0.0)
+
+
+class PlanTest(unittest.TestCase):
+    def test_plan_is_the_command_lines_pipeline(self):
+        scenario = sprout.load_scenario("paper")
+        mine = sprout.plan(scenario, seeder="mspgpp", refiner="nlopt", seed=2, iterations=25,
+                           candidates=2)
+        cli = sprout_cli("plan", "paper", "--seed", "2", "--iterations", "25", "--candidates",
+                         "2", "--quiet")
+        for result in (mine, cli):
+            del result["timing_ms"]
+        self.assertEqual(mine, cli)
+        self.assertEqual(mine["status"], "feasible")
+        self.assertEqual(mine["refiner"], "nlopt:LD_SLSQP")
+        self.assertLessEqual(mine["stages"][1]["cost"], mine["stages"][0]["cost"])
+
+    def test_plan_with_own_weights_and_options(self):
+        objective = sprout.Objective(sprout.load_scenario("paper"), weights={"threat": 2})
+        r = sprout.plan(objective, seeder="pso", refiner="none", seed=3, iterations=15,
+                        options={"swarm": 20})
+        self.assertEqual(r["weights"]["threat"], 2)
+        self.assertEqual(r["options"]["swarm"], 20)
+        self.assertEqual(r["refiner"], "none")
+        self.assertEqual(len(r["history"]), 15)
+        with self.assertRaisesRegex(ValueError, "--seeder.*mspgpp"):
+            sprout.plan(objective, seeder="nope")
+        with self.assertRaisesRegex(ValueError, "options.swarm"):
+            sprout.plan(objective, seeder="pso", options={"swarm": -1})
+        with self.assertRaisesRegex(ValueError, "iterations"):
+            sprout.plan(objective, iterations=0)
+        self.assertIn("mspgpp", sprout.seeders())
+        self.assertIn("ipopt", sprout.refiners())
+
+    def test_plan_lets_other_python_threads_run(self):
+        scenario = sprout.load_scenario("paper")
+        state = {"in_plan": False}
+        entered = threading.Event()
+
+        def planner():
+            state["in_plan"] = True
+            entered.set()
+            sprout.plan(scenario, refiner="none", iterations=300)
+            state["in_plan"] = False
+
+        # This thread wakes every 5 ms and needs the GIL to look: it sees the planner still
+        # inside plan() again and again only if plan() released the GIL. (Had it not, this thread
+        # would run only once plan() returned, and see it there at most once or twice.)
+        worker = threading.Thread(target=planner)
+        worker.start()
+        entered.wait()
+        seen = 0
+        while worker.is_alive():
+            time.sleep(0.005)
+            seen += state["in_plan"]
+        worker.join()
+        self.assertGreaterEqual(seen, 5)
+
+if __name__ == "__main__":
+    unittest.main()

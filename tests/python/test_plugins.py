@@ -1,0 +1,41 @@
+"""sprout.load_plugin: a plugin's cost term and seeder reach Python's objectives and plan(); a
+plugin for another sprout version is refused. Its own process, since a plugin stays loaded.
+Run by CTest with SPROUT_EXAMPLE_PLUGIN and SPROUT_TEST_PLUGIN_DIR set."""
+import os
+import unittest
+
+import sprout
+
+
+class PluginTest(unittest.TestCase):
+    def test_the_example_plugin(self):
+        scenario = sprout.load_scenario("paper")
+        self.assertNotIn("climb_energy", sprout.Objective(scenario).term_names)
+        loaded = sprout.load_plugin(os.environ["SPROUT_EXAMPLE_PLUGIN"])
+        self.assertEqual(loaded["name"], "example")
+        self.assertEqual(loaded["cost_terms"], ["climb_energy"])
+        self.assertEqual(loaded["seeders"], ["detour"])
+        self.assertIn("detour", sprout.seeders())
+        objective = sprout.Objective(scenario, weights={"climb_energy": 3})
+        self.assertEqual(objective.term_names[-1], "climb_energy")
+        back = scenario.straight_path()[::-1].copy()  # target to start: climbs 50 m
+        self.assertAlmostEqual(objective.evaluate(back)["terms"]["climb_energy"],
+                               2 * 9.81 * 50 / 1000, places=9)
+        r = sprout.plan(objective, seeder="detour", refiner="nlopt", seed=5, iterations=60,
+                        candidates=2)
+        self.assertEqual(r["seeder"], "detour")
+        self.assertTrue(r["feasible"])
+        self.assertEqual(r["weights"]["climb_energy"], 3)
+
+    def test_refusals(self):
+        wrong = os.path.join(os.environ["SPROUT_TEST_PLUGIN_DIR"],
+                             "libsprout_test_plugin_wrong_version.so")
+        with self.assertRaisesRegex(ValueError, "--plugin.*built for sprout 0.0.1, this is sprout "
+                                    + sprout.__version__.replace(".", r"\.")):
+            sprout.load_plugin(wrong)
+        with self.assertRaisesRegex(ValueError, "does not exist"):
+            sprout.load_plugin("/no/such/plugin.so")
+
+
+if __name__ == "__main__":
+    unittest.main()
