@@ -11,3 +11,8 @@ message(STATUS "sprout ${sprout_VERSION} from ${sprout_DIR}")
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE sprout::core sprout::plugins sprout::refine)
 target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# A plugin, as a user builds one: a shared module that links sprout::core.
+add_library(consumer_plugin MODULE consumer_plugin.cpp)
+target_link_libraries(consumer_plugin PRIVATE sprout::core)
+target_compile_options(consumer_plugin PRIVATE -Wall -Wextra -Wpedantic -Werror)

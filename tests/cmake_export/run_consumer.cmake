@@ -1,5 +1,6 @@
 # CTest's package.cmake_export: install the build into WORK_DIR/prefix, then configure, build and
-# run the consumer project in SOURCE_DIR against that prefix alone. Every step must succeed.
+# run the consumer project in SOURCE_DIR against that prefix alone, load its plugin into the
+# installed `sprout`, and import the installed Python module. Every step must succeed.
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR CXX_COMPILER)
   if(NOT ${var})
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
@@ -25,6 +26,12 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -DCMAKE_BUILD_TYPE=Release
 run(${CMAKE_COMMAND} --build ${build} -j2)
 run(${build}/consumer)
 message(STATUS "${last_output}")
+# The installed command loads the plugin built against the installed headers.
+run(${prefix}/bin/sprout eval paper --straight --plugin ${build}/libconsumer_plugin.so)
+if(NOT last_output MATCHES "\"level_flight\": [0-9]")
+  message(FATAL_ERROR "the installed sprout did not use the consumer's plugin:\n${last_output}")
+endif()
+message(STATUS "the installed sprout loaded the consumer's plugin (level_flight)")
 
 # The installed Python module imports from the prefix (its run path finds the libraries there).
 file(GLOB modules ${prefix}/lib*/python*/site-packages/sprout*.so)
