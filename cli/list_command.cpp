@@ -72,13 +72,14 @@ void print_registry(const Registry& registry, const char* heading) {
 nlohmann::json cost_terms_json(const std::vector<std::string>& plugins) {
   const auto objective =
       objective_with_plugins(std::make_shared<const Scenario>(resolve_scenario("paper")), plugins);
+  const PluginSet& loaded = load_plugins(plugins);
   nlohmann::json terms = nlohmann::json::array();
   for (const auto& t : objective->terms()) {
     terms.push_back({{"name", t.term->name()},
                      {"description", t.term->description()},
                      {"default_weight", t.weight},
                      {"min_weight", 0}});
-    for (const auto& p : load_plugins(plugins).terms()) {
+    for (const auto& p : loaded.terms()) {
       if (p.term == t.term) terms.back()["plugin"] = p.plugin;
     }
   }

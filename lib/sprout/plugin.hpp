@@ -41,8 +41,8 @@ inline constexpr std::uint32_t kPluginEntryLayout = 1;
 
 }  // namespace sprout
 
-extern "C" {
-
+// What sprout_plugin_entry returns: plain data of standard layout, so that the host can read the
+// first two fields of an entry from any version.
 struct SproutPluginEntry {
   std::uint32_t layout;        // kPluginEntryLayout of the sprout the plugin was built with
   const char* sprout_version;  // kVersion of the sprout the plugin was built with
@@ -50,9 +50,9 @@ struct SproutPluginEntry {
   void (*register_plugin)(sprout::PluginHost& host);  // may throw; the plugin is then refused
 };
 
-// The one symbol sprout looks up in a plugin.
+// The one symbol sprout looks up in a plugin: extern "C" const SproutPluginEntry*
+// sprout_plugin_entry(), with C linkage so that its name is not mangled.
 using SproutPluginEntryFunction = const SproutPluginEntry* (*)();
-}
 
 #define SPROUT_PLUGIN_ENTRY_SYMBOL "sprout_plugin_entry"
 

@@ -73,6 +73,7 @@ void PluginSet::load(const std::filesystem::path& file) {
   // An absolute name: dlopen would search the library path for a bare "libx.so" instead of
   // opening the file the user named.
   const std::string absolute = std::filesystem::absolute(file, ec).string();
+  if (ec || absolute.empty()) fail("cannot be located: " + ec.message());  // dlopen("") is the host
   dlerror();
   void* handle = dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
