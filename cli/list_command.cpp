@@ -1,5 +1,6 @@
 // `sprout list`: the seeders with their named options (defaults, ranges, one line each), and the
 // cost terms of the objective.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -98,9 +99,13 @@ nlohmann::json plugins_json(const std::vector<std::string>& files) {
 void print_cost_terms(const nlohmann::json& terms) {
   std::cout << "cost terms (Z = sum of weight * term, eq. 12; scenario weights.<name>, or "
                "--weights b1,b2,b3,b4 / --weight name=value):\n\n";
+  int width = 10;  // the names' column, wide enough for a plugin's longer names
   for (const auto& t : terms) {
-    std::cout << "  " << std::left << std::setw(10) << t.at("name").get<std::string>() << "weight "
-              << std::setw(4) << t.at("default_weight").get<double>() << " [0, inf)  "
+    width = std::max(width, static_cast<int>(t.at("name").get<std::string>().size()) + 2);
+  }
+  for (const auto& t : terms) {
+    std::cout << "  " << std::left << std::setw(width) << t.at("name").get<std::string>()
+              << "weight " << std::setw(4) << t.at("default_weight").get<double>() << " [0, inf)  "
               << t.at("description").get<std::string>()
               << (t.contains("plugin") ? " (plugin " + t.at("plugin").get<std::string>() + ")" : "")
               << "\n";
