@@ -29,8 +29,15 @@ if(SPROUT_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SPROUT_BUILD_FUZZERS needs clang (libFuzzer), e.g. "
                       "-DCMAKE_CXX_COMPILER=clang++-14; this is ${CMAKE_CXX_COMPILER_ID}")
 endif()
+option(SPROUT_BUILD_PYTHON "Build the Python module when pybind11 and Python 3 are found" ON)
+# Shared by default: a plugin loaded by `--plugin`, the Python module and the command line then
+# share one copy of sprout in the process (docs/embedding.md). OFF builds static libraries, which
+# the installed package supports too.
+option(BUILD_SHARED_LIBS "Build sprout's libraries as shared libraries" ON)
+include(GNUInstallDirs)
 
-# Every sprout target links this for one consistent set of warnings.
+# Every sprout target links this for one consistent set of warnings (as $<BUILD_INTERFACE:...>
+# where a static library would otherwise export it).
 add_library(sprout_warnings INTERFACE)
 target_compile_options(sprout_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${SPROUT_WERROR}>:-Werror>)
@@ -44,6 +51,9 @@ add_subdirectory(lib)
 add_subdirectory(plugins)
 add_subdirectory(refine)
 add_subdirectory(cli)
+if(SPROUT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SPROUT_BUILD_TESTS)
   enable_testing()
@@ -53,3 +63,4 @@ if(SPROUT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(examples)
+add_subdirectory(cmake)

@@ -5,3 +5,6 @@ target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine
 if(TARGET sprout::pagmo)
   target_link_libraries(sprout PRIVATE sprout::pagmo)  # pagmo:* seeders, `sprout pareto`
 endif()
+file(RELATIVE_PATH SPROUT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(sprout PROPERTIES INSTALL_RPATH "$ORIGIN/${SPROUT_BIN_TO_LIB}")
+install(TARGETS sprout)

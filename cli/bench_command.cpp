@@ -10,7 +10,7 @@
 #include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
-#include "seeder_setup.hpp"
+#include "plugin_options.hpp"
 #include "sprout/bench_report.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario_io.hpp"
@@ -28,6 +28,7 @@ struct BenchOptions {
   std::vector<std::string> settings;
   std::string out;
   std::string refine = "none";
+  std::vector<std::string> plugins;
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -71,9 +72,12 @@ int run(const BenchOptions& o) {
   if (o.iterations < 1 || o.iterations > 10000000) {
     throw InputError("--iterations", "must be between 1 and 10000000");
   }
-  const SeederRegistry registry = cli_seeder_registry();
+  const SeederRegistry registry = seeder_registry(o.plugins);
   BenchConfig config;
-  // By default sprout's own seeders; pagmo's are named (pagmo:cmaes, ...).
+  config.objective = [&o](std::shared_ptr<const Scenario> s) {
+    return objective_with_plugins(std::move(s), o.plugins);
+  };
+  // By default sprout's own seeders; pagmo's and plugins' are named (pagmo:cmaes, ...).
   config.seeders = o.seeders.empty() ? builtin_seeder_registry().names() : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
   std::vector<OptionValues> options;
@@ -156,6 +160,7 @@ Command add_bench_command(CLI::App& app) {
                    "Also refine every run with this refiner (nlopt, ipopt, ...; default none)")
       ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
+  add_plugin_option(*command, o->plugins);
   return {command, [o] { return run(*o); }};
 }
 

@@ -59,3 +59,38 @@ if(NOT SPROUT_SANITIZE)
   doctest_discover_tests(sprout_timing_tests TEST_PREFIX "timing: "
     PROPERTIES RUN_SERIAL TRUE LABELS timing)
 endif()
+
+# Plugins: the example plugin (examples/) must load; these must be refused (test_plugins.cpp).
+foreach(fault wrong_version no_entry duplicate_term)
+  add_library(sprout_test_plugin_${fault} MODULE plugins/faulty_plugin.cpp)
+  target_compile_definitions(sprout_test_plugin_${fault} PRIVATE SPROUT_TEST_FAULT_${fault})
+  target_link_libraries(sprout_test_plugin_${fault} PRIVATE sprout::core sprout_warnings)
+  add_dependencies(sprout_tests sprout_test_plugin_${fault})
+endforeach()
+add_dependencies(sprout_tests sprout_example_plugin)
+# Only the plugin suites need the paths (a definition on the whole target would rebuild them all).
+set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\";SPROUT_TEST_PLUGIN_DIR=\"$<TARGET_FILE_DIR:sprout_test_plugin_no_entry>\"")
+
+# The Python module (python/): unit checks, scipy.optimize from an MSPGPP seed, plugins. Plain
+# unittest scripts run by the interpreter the module was built for.
+if(SPROUT_PYTHON_MODULE_DIR)
+  foreach(suite module scipy plugins)
+    add_test(NAME python.${suite}
+             COMMAND ${SPROUT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SPROUT_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SPROUT_CLI=$<TARGET_FILE:sprout>;SPROUT_EXAMPLE_PLUGIN=$<TARGET_FILE:sprout_example_plugin>;SPROUT_TEST_PLUGIN_DIR=$<TARGET_FILE_DIR:sprout_test_plugin_wrong_version>")
+  endforeach()
+endif()
+
+# The installed package: `cmake --install` this build into a prefix under the build folder, then
+# configure, build and run the consumer project tests/cmake_export against it alone.
+add_test(NAME package.cmake_export
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DPYTHON=${SPROUT_PYTHON_EXECUTABLE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)
+set_tests_properties(package.cmake_export PROPERTIES
+  PASS_REGULAR_EXPRESSION "consumer: OK" FAIL_REGULAR_EXPRESSION "CMake Error")

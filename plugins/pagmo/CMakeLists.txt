@@ -13,7 +13,11 @@ message(STATUS "sprout: pagmo2 ${pagmo_VERSION} found; building sprout::pagmo")
 file(GLOB SPROUT_PAGMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sprout_pagmo ${SPROUT_PAGMO_SOURCES})
 add_library(sprout::pagmo ALIAS sprout_pagmo)
-set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_INDEPENDENT_CODE ON
+                      INSTALL_RPATH "$ORIGIN")
+# The installed `sprout` command links it, so it is installed beside the other libraries; it is
+# not (yet) part of the exported package (docs/embedding.md lists sprout::core/plugins/refine).
+install(TARGETS sprout_pagmo LIBRARY)
 # Its headers are included as "pagmo/<file>.hpp" through sprout::plugins' include directory
 # (plugins/), like the other seeders'. That directory is searched before pagmo's own
 # <pagmo/...>, so no file here may share a name with one of pagmo's headers (problem.hpp,
