@@ -14,7 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SPROUT_WERROR "Treat compiler warnings as errors" ON)
 option(SPROUT_BUILD_TESTS "Build the doctest suite" ON)
 option(SPROUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(SPROUT_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPROUT_SANITIZE "Build every target with AddressSanitizer and UBSan" OFF)
 option(SPROUT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 # Set before any target exists, so that every sprout target (libraries, CLI, tests, examples) is

@@ -150,7 +150,8 @@ TEST_CASE("bad input: negative or zero radii, speed, samples and threat_step") {
        R"({"terrain": {"type": "dem", "file": "x.tif", "cell_size": -1}})",
        {"terrain.cell_size", "must be positive"}},
       {"a cylinder whose top is below its bottom",
-       R"({"threats": [{"shape": "cylinder", "center": [500, 500], "radius": 20, "z_min": 300, "z_max": 100}]})",
+       R"({"threats": [{"shape": "cylinder", "center": [500, 500], "radius": 20,
+                        "z_min": 300, "z_max": 100}]})",
        {"threats[0].z_max", "above z_min"}},
   });
 }

@@ -13,7 +13,7 @@ namespace sprout {
 
 // A path `sprout eval` accepts has at most kMaxPathCheckNodes check nodes in all (path_io.hpp):
 // four times a straight line across the largest box a scenario may have (scenario_validate.cpp),
-// and about a second of evaluation. No segment has more steps than that either: a seeder's or
+// and a tenth of a second of evaluation. No segment has more steps than that either: a seeder's or
 // refiner's path that strays far out of the box is checked more coarsely there instead of for
 // hours, and without an overflowing cast.
 inline constexpr std::size_t kMaxPathCheckNodes = 4'000'000;

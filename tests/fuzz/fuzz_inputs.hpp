@@ -21,7 +21,8 @@ void scenario_input(const std::string& text);
 void path_input(const std::string& text);
 
 // The bytes of a DEM file, through a GDAL in-memory file: read in file order (cell_size 1) and by
-// its georeference. Files declaring more than 4 Mi values or 1000 bands are skipped (see fuzz_inputs.cpp).
+// its georeference. Files declaring more than 4 Mi values or 1000 bands are skipped (see
+// fuzz_inputs.cpp).
 void dem_input(const std::string& bytes);
 
 // GDAL settings for many inputs in one process (a small block cache, no directory scans). Called
