@@ -70,7 +70,7 @@ TEST_CASE("mission: exporting without a georeference, or with a bad one, names t
   } catch (const InputError& e) {
     CHECK(e.field() == "geo");
   }
-  for (const auto& [geo, field] : std::vector<std::pair<json, std::string>>{
+  for (const auto& [geo_field, field] : std::vector<std::pair<json, std::string>>{
            {{{"origin_lat", 91}, {"origin_lon", 0}, {"origin_alt_amsl", 0}}, "geo.origin_lat"},
            {{{"origin_lat", 0}, {"origin_lon", 181}, {"origin_alt_amsl", 0}}, "geo.origin_lon"},
            {{{"origin_lat", 0}, {"origin_lon", 0}}, "geo.origin_alt_amsl"},
@@ -79,6 +79,7 @@ TEST_CASE("mission: exporting without a georeference, or with a bad one, names t
            {"moon", "geo"},
            {"dem", "geo"},  // this scenario has no DEM
            {42, "geo"}}) {
+    const json geo = geo_field;  // a copy: clang cannot capture a structured binding (CAPTURE)
     CAPTURE(geo.dump());
     try {
       geo_scenario(geo);
