@@ -93,7 +93,7 @@ int run(const BenchOptions& o) {
   }
   if (o.refine != "none") {
     const RefinerRegistry refiners = builtin_refiner_registry();
-    config.refiner_name = o.refine == "nlopt" ? "nlopt:LD_SLSQP" : o.refine;
+    config.refiner_name = refiner_name(o.refine);
     config.refiner =
         refiners.create(config.refiner_name, refiners.default_options(config.refiner_name));
   }

@@ -40,11 +40,6 @@ struct PlanOptions {
   bool json = false, quiet = false;
 };
 
-// "nlopt" alone is NLopt's SLSQP, the default refiner.
-std::string refiner_name(const std::string& name) {
-  return name == "nlopt" ? "nlopt:LD_SLSQP" : name;
-}
-
 // --set name=value goes to the seeder, --set refine.name=value to the refiner.
 void split_settings(const std::vector<std::string>& settings, OptionValues& seeder,
                     OptionValues* refiner) {

@@ -86,8 +86,7 @@ py::object plan(const py::object& problem, const PlanArguments& a,
   OptionValues seeder_options = seeders.default_options(a.seeder);
   assign(seeder_options, options, "options");
   const bool refining = a.refiner != "none";
-  // "nlopt" alone is NLopt's SLSQP, as on the command line.
-  const std::string refiner = a.refiner == "nlopt" ? "nlopt:LD_SLSQP" : a.refiner;
+  const std::string refiner = refiner_name(a.refiner);  // "nlopt" alone is SLSQP, as in the CLI
   OptionValues refiner_options = refining ? refiners.default_options(refiner) : OptionValues{};
   if (!refining && refine_options && !refine_options->empty()) {
     throw InputError("refine_options", "need a refiner (refiner is 'none')");

@@ -16,4 +16,8 @@ RefinerRegistry builtin_refiner_registry() {
   return registry;
 }
 
+std::string refiner_name(const std::string& name) {
+  return name == "nlopt" ? "nlopt:LD_SLSQP" : name;
+}
+
 }  // namespace sprout

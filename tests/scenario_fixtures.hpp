@@ -1,6 +1,8 @@
 #pragma once
 // Small scenarios for unit tests, built from JSON so that they pass through the real parser.
+#include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "sprout/scenario_io.hpp"
 
@@ -25,6 +27,21 @@ inline Scenario small_scenario(const nlohmann::json& threats = nlohmann::json::a
 inline nlohmann::json one_sphere() {
   return nlohmann::json::array(
       {{{"center", {0, 0, 50}}, {"radius", 1}, {"hard_radius", 1}, {"danger_radius", 10}}});
+}
+
+// 16 tall cylinders whose hard radii overlap in a ring around the paper's target (850, 750): with
+// them, the target is valid (clear itself) but unreachable.
+inline nlohmann::json walled_in_threats() {
+  nlohmann::json threats = nlohmann::json::array();
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * std::numbers::pi * i / 16;
+    threats.push_back({{"shape", "cylinder"},
+                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
+                       {"radius", 20},
+                       {"hard_radius", 30},
+                       {"danger_radius", 40}});
+  }
+  return threats;
 }
 
 inline std::shared_ptr<const Scenario> paper() {

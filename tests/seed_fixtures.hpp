@@ -10,19 +10,9 @@
 
 namespace sprout::test {
 
-// The paper's box with the target inside a ring of tall cylinders whose hard radii overlap:
-// valid (the target itself is clear) but unreachable.
+// The paper's box with the target walled in (walled_in_threats).
 inline Scenario walled_in_scenario() {
-  nlohmann::json threats = nlohmann::json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * std::numbers::pi * i / 16;
-    threats.push_back({{"shape", "cylinder"},
-                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                       {"radius", 20},
-                       {"hard_radius", 30},
-                       {"danger_radius", 40}});
-  }
-  return parse_scenario(nlohmann::json{{"threats", threats}}, ".");
+  return parse_scenario(nlohmann::json{{"threats", walled_in_threats()}}, ".");
 }
 
 struct Seeds {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "scenario_fixtures.hpp"
 #include "svg_render.hpp"
 
 using namespace sprout::test;
@@ -135,15 +136,7 @@ TEST_CASE("cli outputs: no feasible path writes the result and the figure, not t
   TempDir dir;
   // The paper scenario placed on the Earth, with the target walled in by threats.
   json walled = parse_json(read_text(SPROUT_SOURCE_DIR "/examples/scenarios/paper-geo.json"));
-  walled["threats"] = json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * M_PI * i / 16;
-    walled["threats"].push_back({{"shape", "cylinder"},
-                                 {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                                 {"radius", 20},
-                                 {"hard_radius", 30},
-                                 {"danger_radius", 40}});
-  }
+  walled["threats"] = walled_in_threats();
   const auto scenario = dir.write("walled.json", walled.dump());
   const Run r = run_sprout(dir, "plan " + quoted(scenario.string()) + " --iterations 5 --out " +
                                     in(dir, "r.json") + " --svg " + in(dir, "f.svg") + " --plan " +

@@ -12,6 +12,7 @@
 
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
+#include "faulty_term.hpp"
 #include "nlopt_refiner.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
@@ -44,26 +45,7 @@ bool has(const std::vector<std::string>& list, const std::string& word) {
   return std::find(list.begin(), list.end(), word) != list.end();
 }
 
-// A term of the user's own that breaks the surrogate (and leaves the exact Z alone).
-class FaultyTerm final : public CostTerm {
- public:
-  explicit FaultyTerm(bool throws) : throws_(throws) {}
-  std::string name() const override { return "faulty"; }
-  double value(const Scenario&, const Waypoints&) const override { return 0; }
-  double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override {
-    if (throws_) throw std::runtime_error("faulty term refuses on purpose");
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-
- private:
-  bool throws_;
-};
-
-Problem with_faulty_term(const Problem& problem, bool throws) {
-  auto objective = std::make_shared<Objective>(*problem.objective);
-  objective->add_term(std::make_shared<FaultyTerm>(throws), 1.0);
-  return Problem{objective, problem.spline};
-}
+using test::with_faulty_term;
 
 void check_seeds_kept(const Problem& problem, const std::vector<Candidate>& seeds,
                       const std::string& why) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cli_runner.hpp"
+#include "scenario_fixtures.hpp"
 
 using namespace sprout::test;
 
@@ -83,16 +84,7 @@ TEST_CASE("plan cli: the same seed gives the same path, options are set by name"
 
 TEST_CASE("plan cli: an unreachable target exits 1 with a result that says why") {
   TempDir dir;
-  json threats = json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * 3.14159265358979 * i / 16;
-    threats.push_back({{"shape", "cylinder"},
-                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                       {"radius", 20},
-                       {"hard_radius", 30},
-                       {"danger_radius", 40}});
-  }
-  const auto scenario = dir.write("walled.json", json{{"threats", threats}}.dump());
+  const auto scenario = dir.write("walled.json", json{{"threats", walled_in_threats()}}.dump());
   const auto out = dir.file("result.json");
   const Run r = run_sprout(
       dir, "plan " + quoted(scenario.string()) + " --iterations 5 --out " + quoted(out.string()));

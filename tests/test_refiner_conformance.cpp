@@ -9,6 +9,7 @@
 
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
+#include "faulty_term.hpp"
 #include "scenario_fixtures.hpp"
 
 using namespace sprout;
@@ -36,20 +37,7 @@ RefineResult refine_with(const std::string& name, const Problem& problem,
   return registry.create(name, registry.default_options(name))->refine(problem, seeds, budget);
 }
 
-// A cost term that breaks the objective in the way the name says.
-class FaultyTerm final : public CostTerm {
- public:
-  explicit FaultyTerm(bool throws) : throws_(throws) {}
-  std::string name() const override { return "faulty"; }
-  double value(const Scenario&, const Waypoints&) const override { return 0; }
-  double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override {
-    if (throws_) throw std::runtime_error("the faulty term was asked for its surrogate");
-    return std::nan("");
-  }
-
- private:
-  bool throws_;
-};
+using test::FaultyTerm;
 
 }  // namespace
 

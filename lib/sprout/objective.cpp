@@ -89,15 +89,25 @@ double guarded_value(const CostTerm& term, const Scenario& scenario, const Waypo
 
 }  // namespace
 
+std::vector<double> Objective::term_values(const Waypoints& path, std::string* fault) const {
+  std::string local;
+  std::string& first_fault = fault ? *fault : local;
+  std::vector<double> values;
+  values.reserve(terms_.size());
+  for (const auto& t : terms_)
+    values.push_back(guarded_value(*t.term, *scenario_, path, first_fault));
+  return values;
+}
+
 Evaluation Objective::evaluate(const Waypoints& path) const {
   require_path(path);
   Evaluation e;
   e.safety = assess_safety(*scenario_, path);
+  const std::vector<double> values = term_values(path, &e.fault);
   double z = 0;
-  for (const auto& t : terms_) {
-    const double v = guarded_value(*t.term, *scenario_, path, e.fault);
-    e.terms.push_back({t.term->name(), t.weight, v});
-    z += t.weight * v;  // eq. 12
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    e.terms.push_back({terms_[i].term->name(), terms_[i].weight, values[i]});
+    z += terms_[i].weight * values[i];  // eq. 12
   }
   // A zero weight never hides infeasibility (cost-model §5); a faulty term makes the path
   // unusable rather than silently cheap.
@@ -110,9 +120,10 @@ double Objective::total(const Waypoints& path) const {
   require_path(path);
   if (!assess_safety(*scenario_, path, /*with_messages=*/false).feasible)
     return std::numeric_limits<double>::infinity();
-  double z = 0;
   std::string fault;
-  for (const auto& t : terms_) z += t.weight * guarded_value(*t.term, *scenario_, path, fault);
+  const std::vector<double> values = term_values(path, &fault);
+  double z = 0;
+  for (std::size_t i = 0; i < terms_.size(); ++i) z += terms_[i].weight * values[i];
   return (std::isnan(z) || !fault.empty()) ? std::numeric_limits<double>::infinity() : z;
 }
 

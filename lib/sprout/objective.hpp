@@ -52,6 +52,9 @@ class Objective {
 
   // The exact Z with every term and the safety report. A path needs at least 2 waypoints.
   Evaluation evaluate(const Waypoints& path) const;
+  // The unweighted exact value of every term, in order. A term that throws or returns NaN gives
+  // NaN, and `fault` (when not null and still empty) says which: such a path is unusable.
+  std::vector<double> term_values(const Waypoints& path, std::string* fault = nullptr) const;
   // Only Z: +inf when infeasible. Cheaper than evaluate() (no report text).
   double total(const Waypoints& path) const;
   // The smooth surrogate: sum_i b_i surrogate_i + penalty_weight * feasibility_penalty. When grad

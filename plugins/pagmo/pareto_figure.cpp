@@ -6,6 +6,9 @@
 #include <limits>
 #include <sstream>
 
+#include "sprout/svg_axes.hpp"
+#include "sprout/svg_writer.hpp"
+
 namespace sprout::pagmo_plugin {
 namespace {
 
@@ -14,51 +17,13 @@ constexpr double kGapX = 90, kGapY = 80;               // room for the axis labe
 constexpr double kLeft = 80, kTop = 60, kLegend = 60;  // page margins; legend band at the bottom
 constexpr int kColumns = 3;
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '&') {
-      out += "&amp;";
-    } else if (c == '"') {
-      out += "&quot;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+// sprout's own SVG helpers (lib/sprout/svg_*.hpp): escaping, finite numbers, 1-2-5 ticks.
+using svg::escape;
+using svg::num;
+using svg::tick_label;
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-
-std::string tick_label(double x) {
-  if (std::fabs(x) < 1e-9) x = 0;  // a tick computed as -1e-13 reads "0", not "-0"
-  char b[32];
-  std::snprintf(b, sizeof b, std::fabs(x) >= 1000 ? "%.0f" : "%.4g", x);
-  return b;
-}
-
-// Ticks at 1, 2 or 5 times a power of ten, about `count` across [low, high].
 std::vector<double> ticks(double low, double high, int count) {
-  const double raw = (high - low) / count;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10 * power;
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * power >= raw) {
-      step = m * power;
-      break;
-    }
-  }
-  std::vector<double> t;
-  for (double v = std::ceil(low / step) * step; v <= high + 1e-9 * step; v += step) t.push_back(v);
-  return t;
+  return svg::nice_ticks(low, high, count);
 }
 
 struct Range {

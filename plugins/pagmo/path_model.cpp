@@ -96,16 +96,11 @@ ExactTerms PathModel::exact(const Waypoints& path) const {
   const Scenario& s = problem_.scenario();
   ExactTerms e;
   e.feasible = assess_safety(s, path, /*with_messages=*/false).feasible;
-  for (const auto& t : objective().terms()) {
-    double v = std::numeric_limits<double>::quiet_NaN();
-    try {
-      v = t.term->value(s, path);
-    } catch (const std::exception&) {
-      // A user's term that throws makes the path unusable, as in Objective::evaluate.
-    }
-    e.values.push_back(v);
-    e.weighted += t.weight * v;  // eq. 12
-  }
+  // Objective::term_values: a term that throws or returns NaN gives NaN (an unusable path).
+  e.values = objective().term_values(path);
+  const auto& terms = objective().terms();
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    e.weighted += terms[i].weight * e.values[i];  // eq. 12
   // As Objective::evaluate: a NaN makes the path unusable rather than cheap.
   e.total =
       e.feasible && !std::isnan(e.weighted) ? e.weighted : std::numeric_limits<double>::infinity();

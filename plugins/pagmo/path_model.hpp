@@ -26,7 +26,7 @@ struct ProblemOptions {
 // report's text).
 struct ExactTerms {
   bool feasible = false;
-  std::vector<double> values;  // Z_i, in the objective's order; finite even when infeasible
+  std::vector<double> values;  // Z_i in the objective's order (NaN only for a faulty term)
   double weighted = 0;         // sum_i b_i Z_i, whether feasible or not
   double total = 0;            // Z (eq. 12): `weighted` when feasible, +inf otherwise
 };

@@ -68,16 +68,16 @@ pagmo::vector_double PathProblem::to_x(const Waypoints& control_points) const {
 }
 
 double PathProblem::infeasible_score(const Waypoints& path) const {
-  // A user's cost term may throw or return NaN: that path then scores worse than any other,
-  // and the search goes on (pagmo would otherwise abort the whole evolution).
-  constexpr double kUnusable = 1e30;
-  double s = kUnusable;
+  // A user's cost term may throw or return NaN: the path scores kUnusableScore and the search
+  // goes on (pagmo would otherwise abort the whole evolution).
+  double s = kUnusableScore;
   try {
     s = model_->objective().surrogate(path, nullptr);
   } catch (const std::exception&) {
-    return kUnusable;
+    return kUnusableScore;
   }
-  return std::isfinite(s) ? std::min(kUnusable, model_->total_bound() + 1.0 + s) : kUnusable;
+  return std::isfinite(s) ? std::min(kUnusableScore, model_->total_bound() + 1.0 + s)
+                          : kUnusableScore;
 }
 
 double PathProblem::penalty_score(const Waypoints& path) const {

@@ -32,6 +32,10 @@
 
 namespace sprout::pagmo_plugin {
 
+// The score of a path a user's cost term could not price (it threw or returned NaN): worse than
+// any other path, and finite, so that pagmo's arithmetic goes on.
+inline constexpr double kUnusableScore = 1e30;
+
 enum class Form { penalty, constrained, multi_objective, multi_objective_penalty };
 const char* to_string(Form form);
 

@@ -37,8 +37,7 @@ pagmo::vector_double RunTracker::fitness(const pagmo::vector_double& x) {
   }
   // Constrained: Z when feasible is sum b_i Z_i already; otherwise the exact terms are weighed.
   const double weighted = std::isfinite(z) ? z : model.exact(model.path(x.data())).weighted;
-  constexpr double kUnusable = 1e30;  // a faulty cost term: worse than any path, never NaN
-  pagmo::vector_double f{std::isnan(weighted) ? kUnusable : weighted};
+  pagmo::vector_double f{std::isnan(weighted) ? kUnusableScore : weighted};
   f.resize(1 + model.constraint_count());
   model.constraints(x.data(), f.data() + 1, nullptr);
   return f;

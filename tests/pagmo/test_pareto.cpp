@@ -8,6 +8,7 @@
 #include "pagmo/pareto_front.hpp"
 #include "pagmo/pareto_report.hpp"
 #include "pagmo_fixtures.hpp"
+#include "scenario_fixtures.hpp"
 
 using namespace sprout;
 using namespace sprout::pagmo_plugin;
@@ -42,19 +43,6 @@ void check_front(const ParetoResult& r) {
         CHECK_FALSE(pagmo::pareto_dominance(r.front[j].objectives, r.front[i].objectives));
     }
   }
-}
-
-nlohmann::json walled_in_threats() {
-  nlohmann::json threats = nlohmann::json::array();
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2 * std::numbers::pi * i / 16;
-    threats.push_back({{"shape", "cylinder"},
-                       {"center", {850 + 90 * std::cos(a), 750 + 90 * std::sin(a)}},
-                       {"radius", 20},
-                       {"hard_radius", 30},
-                       {"danger_radius", 40}});
-  }
-  return threats;
 }
 
 }  // namespace
@@ -179,7 +167,8 @@ TEST_CASE("pareto: bad input is one line naming the option, exit 2, no folder") 
 TEST_CASE("pareto: no feasible member is exit 1, with the reason written") {
   test::TempDir dir;
   const auto scenario = dir.write(
-      "walled.json", nlohmann::json{{"name", "walled"}, {"threats", walled_in_threats()}}.dump());
+      "walled.json",
+      nlohmann::json{{"name", "walled"}, {"threats", sprout::test::walled_in_threats()}}.dump());
   const auto out = dir.file("front");
   const auto r = test::run_sprout(dir, "pareto " + test::quoted(scenario.string()) +
                                            " --population 8 --generations 2 --out " +
