@@ -20,9 +20,10 @@ option(SPROUT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs cl
 # Set before any target exists, so that every sprout target (libraries, CLI, tests, examples) is
 # instrumented: a sanitizer misses what happens in uninstrumented code. UB is fatal (no recovery),
 # so that it fails a test instead of printing a line nobody reads. See docs/reliability.md.
+set(SPROUT_SANITIZE_COMPILE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                                  -fno-omit-frame-pointer)
 if(SPROUT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+  add_compile_options(${SPROUT_SANITIZE_COMPILE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SPROUT_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -7,6 +7,9 @@ file(GLOB SPROUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 # corpus through it.
 add_executable(sprout_tests doctest_main.cpp ${SPROUT_TEST_SOURCES} fuzz/fuzz_inputs.cpp)
 target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests' own code at -O1: it is checks and calls into the libraries, which keep their -O2/-O3.
+# This saves a third of the suite's compile time, and the suite runs as fast.
+target_compile_options(sprout_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins sprout::refine doctest::doctest GDAL::GDAL sprout_warnings)
 
 # Tests may read the team's shared data beside the project; a user's clone has none, and those
@@ -85,12 +88,17 @@ endif()
 
 # The installed package: `cmake --install` this build into a prefix under the build folder, then
 # configure, build and run the consumer project tests/cmake_export against it alone.
+set(consumer_sanitize_flags "")
+if(SPROUT_SANITIZE)
+  list(JOIN SPROUT_SANITIZE_COMPILE_FLAGS " " consumer_sanitize_flags)
+endif()
 add_test(NAME package.cmake_export
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DPYTHON=${SPROUT_PYTHON_EXECUTABLE}
+                 "-DSANITIZE_FLAGS=${consumer_sanitize_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)
 set_tests_properties(package.cmake_export PROPERTIES
   PASS_REGULAR_EXPRESSION "consumer: OK" FAIL_REGULAR_EXPRESSION "CMake Error")

@@ -46,10 +46,6 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-inline bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
 struct Run {
   bool exited = false;  // ended by exit(), not by a signal
   int code = -1;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "sprout/scenario_io.hpp"
+#include "sprout/seeder.hpp"
 
 namespace sprout::test {
 
@@ -46,6 +47,13 @@ inline nlohmann::json walled_in_threats() {
 
 inline std::shared_ptr<const Scenario> paper() {
   return std::make_shared<const Scenario>(resolve_scenario("paper"));
+}
+
+// The paper scenario as a seeder's problem, with the default spline. One shared copy, which
+// lives to the end of the program, so that `*paper_problem().objective` may be kept by reference.
+inline Problem paper_problem() {
+  static const Problem problem{std::make_shared<const Objective>(paper()), SplineSpec{}};
+  return problem;
 }
 
 }  // namespace sprout::test

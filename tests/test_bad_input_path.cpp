@@ -16,8 +16,8 @@ using sprout::test::quoted;
 using sprout::test::TempDir;
 
 // The paper scenario's start and target, as CSV lines.
-const std::string kStart = "100,100,300\n";
-const std::string kTarget = "850,750,250\n";
+const std::string kStartRow = "100,100,300\n";
+const std::string kTargetRow = "850,750,250\n";
 
 std::string eval_args(const TempDir& dir, const std::filesystem::path& path) {
   return "eval paper --path " + quoted(path.string()) + " --out " +
@@ -39,29 +39,33 @@ TEST_CASE("bad input: CSV path files") {
       {
           {"an empty path file", "", {"path", "at least 2 points", "got 0"}},
           {"a header only", "x,y,z\n", {"path", "at least 2 points", "got 0"}},
-          {"one CSV point", kStart, {"path", "at least 2 points", "got 1"}},
-          {"a word", kStart + "a,b,c\n" + kTarget, {"path", "line 2", "'a'"}},
-          {"nan", kStart + "nan,5,5\n" + kTarget, {"path", "line 2", "not a finite number"}},
-          {"inf", kStart + "500,inf,5\n" + kTarget, {"path", "line 2", "not a finite number"}},
+          {"one CSV point", kStartRow, {"path", "at least 2 points", "got 1"}},
+          {"a word", kStartRow + "a,b,c\n" + kTargetRow, {"path", "line 2", "'a'"}},
+          {"nan", kStartRow + "nan,5,5\n" + kTargetRow, {"path", "line 2", "not a finite number"}},
+          {"inf",
+           kStartRow + "500,inf,5\n" + kTargetRow,
+           {"path", "line 2", "not a finite number"}},
           {"1e999 in CSV",
-           kStart + "500,500,1e999\n" + kTarget,
+           kStartRow + "500,500,1e999\n" + kTargetRow,
            {"path", "line 2", "not a finite"}},
           {"a number with trailing junk",
-           kStart + "500,500,300m\n" + kTarget,
+           kStartRow + "500,500,300m\n" + kTargetRow,
            {"path", "line 2", "'300m'"}},
-          {"an empty cell", kStart + "500,,300\n" + kTarget, {"path", "line 2"}},
-          {"two columns", kStart + "500,500\n" + kTarget, {"path", "line 2", "3 columns"}},
-          {"four columns", kStart + "500,500,300,1\n" + kTarget, {"path", "line 2", "3 columns"}},
+          {"an empty cell", kStartRow + "500,,300\n" + kTargetRow, {"path", "line 2"}},
+          {"two columns", kStartRow + "500,500\n" + kTargetRow, {"path", "line 2", "3 columns"}},
+          {"four columns",
+           kStartRow + "500,500,300,1\n" + kTargetRow,
+           {"path", "line 2", "3 columns"}},
           {"a first point that is not the start",
-           "0,0,300\n" + kTarget,
+           "0,0,300\n" + kTargetRow,
            {"path", "first point", "start"}},
           {"a last point that is not the target",
-           kStart + "850,750,260\n",
+           kStartRow + "850,750,260\n",
            {"path", "last point", "target"}},
           // A detour of 2 x 10^7 m at threat_step 1 m: more check nodes than any evaluation may
           // visit.
           {"a detour of 20 000 km",
-           kStart + "1e7,100,300\n" + kTarget,
+           kStartRow + "1e7,100,300\n" + kTargetRow,
            {"path", "limit of 4000000 check nodes"}},
       },
       ".csv");
@@ -98,7 +102,7 @@ TEST_CASE("bad input: JSON path files") {
 TEST_CASE("path check nodes: a detour just under the limit is still evaluated") {
   // 2 x 1.9e6 m at threat_step 1 m: 3.8 million check nodes, under the 4 million of the limit.
   TempDir dir;
-  const auto file = dir.write("detour.csv", kStart + "1.9e6,100,300\n" + kTarget);
+  const auto file = dir.write("detour.csv", kStartRow + "1.9e6,100,300\n" + kTargetRow);
   const auto r = sprout::test::run_sprout(dir, eval_args(dir, file));
   sprout::test::check_clean(r);
   CAPTURE(r.err);
@@ -116,9 +120,9 @@ TEST_CASE("bad input: path files that are missing, folders, or too large") {
   // 1 000 001 points (7 MB of CSV).
   std::string many;
   many.reserve(8000000);
-  many += kStart;
+  many += kStartRow;
   for (int i = 0; i < 999999; ++i) many += "500,500,300\n";
-  many += kTarget;
+  many += kTargetRow;
   check_cli_refuses(dir, "1 000 001 points", eval_args(dir, dir.write("many.csv", many)),
                     {"path", "limit of path points"});
   // 101 MB of zeros, made as a sparse file: refused before it is read whole.

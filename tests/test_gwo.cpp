@@ -15,9 +15,7 @@ using namespace sprout::gwo;
 
 namespace {
 
-Problem paper_problem() {
-  return Problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
-}
+using test::paper_problem;
 
 // Every pack a run starts an iteration with.
 std::vector<std::vector<Position>> observed_packs(const Problem& problem, GwoParams params,

@@ -19,10 +19,7 @@ namespace {
 using sprout::InputError;
 using sprout::Vec3;
 using sprout::Waypoints;
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+using sprout::test::contains;
 
 const Waypoints kThree = {Vec3(1, 2, 3), Vec3(4.5, -5, 6e2), Vec3(7, 8, 9)};
 

@@ -12,9 +12,7 @@ using namespace sprout;
 
 namespace {
 
-Problem paper_problem() {
-  return Problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
-}
+using test::paper_problem;
 
 SeedResult run_pso(const Problem& problem, std::uint64_t seed, std::size_t iterations,
                    const std::vector<std::string>& settings = {}) {

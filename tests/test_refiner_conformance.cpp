@@ -16,9 +16,7 @@ using namespace sprout;
 
 namespace {
 
-Problem paper_problem() {
-  return Problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
-}
+using test::paper_problem;
 
 const std::vector<Candidate>& mspgpp_seeds() {
   static const std::vector<Candidate> seeds = [] {

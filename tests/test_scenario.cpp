@@ -23,6 +23,7 @@ using nlohmann::json;
 using sprout::InputError;
 using sprout::Scenario;
 using sprout::Vec3;
+using sprout::test::contains;
 
 // cost-model §2, written out independently of lib/sprout/threat.cpp.
 struct ExpectedRadii {
@@ -52,10 +53,6 @@ sprout::HeightField one_hill_terrain(std::uint64_t seed, double max_height) {
 
 Scenario parse_text(const std::string& text, const std::filesystem::path& base = ".") {
   return sprout::parse_scenario(json::parse(text), base);
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 void check_vec(const Vec3& got, const Vec3& expected) {

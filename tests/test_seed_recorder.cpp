@@ -12,9 +12,7 @@ using namespace sprout;
 
 namespace {
 
-Problem paper_problem() {
-  return Problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
-}
+using test::paper_problem;
 
 Waypoints shifted_route(const Scenario& s, double dy) {
   Waypoints c = test::paper_route_controls(s, 0, 1);

@@ -17,9 +17,7 @@ using namespace sprout;
 
 namespace {
 
-Problem paper_problem() {
-  return Problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
-}
+using test::paper_problem;
 
 SeedResult run(const std::string& name, const Problem& problem, std::uint64_t seed, Budget budget) {
   const SeederRegistry registry = test::conformance_registry();

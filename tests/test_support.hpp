@@ -38,6 +38,10 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
 // The shared DEM, or an empty path when this checkout has no ../shared/data (a user's clone).
 // Callers print "SKIPPED: ..." and return, which CTest reports as a skip.
 inline std::filesystem::path shared_dem() {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "sprout/constants.hpp"
+
 namespace sprout {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std::size_t count) {
   BenchSummary s;
@@ -15,7 +15,7 @@ BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std
   s.seeder = runs[first].seeder;
   s.runs = count;
   std::vector<double> z, to_1pct, seconds, evaluations;
-  double best = kInf;
+  double best = kInfinity;
   std::size_t length = 0;
   for (std::size_t i = first; i < first + count; ++i) {
     const BenchRun& r = runs[i];
@@ -31,9 +31,9 @@ BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std
       s.best_run = i;
     }
   }
-  s.best = z.empty() ? kInf : *std::min_element(z.begin(), z.end());
-  s.worst = z.empty() ? kInf : *std::max_element(z.begin(), z.end());
-  s.median = z.empty() ? kInf : median_of(z);
+  s.best = z.empty() ? kInfinity : *std::min_element(z.begin(), z.end());
+  s.worst = z.empty() ? kInfinity : *std::max_element(z.begin(), z.end());
+  s.median = z.empty() ? kInfinity : median_of(z);
   s.median_iterations_to_1pct = to_1pct.empty() ? 0 : median_of(to_1pct);
   s.median_seconds = median_of(seconds);
   s.median_evaluations = median_of(evaluations);
@@ -41,7 +41,7 @@ BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std
     std::vector<double> column;
     for (std::size_t i = first; i < first + count; ++i) {
       const auto& h = runs[i].history;
-      column.push_back(k < h.size() ? h[k] : (h.empty() ? kInf : h.back()));
+      column.push_back(k < h.size() ? h[k] : (h.empty() ? kInfinity : h.back()));
     }
     s.median_history.push_back(median_of(column));
   }

@@ -7,12 +7,11 @@
 #include <sstream>
 
 #include "sprout/check_nodes.hpp"
+#include "sprout/constants.hpp"
 #include "sprout/standard_terms.hpp"
 
 namespace sprout {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Records one more offender of a kind, keeping the first one's place and the deepest depth.
 void note(std::vector<Violation>& list, ViolationKind kind, std::optional<std::size_t> threat,
@@ -75,7 +74,7 @@ void check_waypoints(const Scenario& s, const Waypoints& path, std::vector<Viola
 
 // Threat collisions (eq. 7's l_k <= R) and the minimum clearance l_k - R_hard over all nodes.
 double check_threats(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
-  double min_clearance = kInf;
+  double min_clearance = kInfinity;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
     for (std::size_t o = 0; o < s.zones.size(); ++o) {
@@ -101,7 +100,7 @@ double scan_terrain(const Scenario& s, const Waypoints& path, std::size_t j,
                     std::vector<Violation>* out) {
   const HeightField& ground = *s.terrain;
   const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
-  double lowest = kInf;
+  double lowest = kInfinity;
   for (std::size_t k = 0; k <= seg.m; ++k) {
     const Vec3 d = seg.node(k);
     const double clearance = d.z() - ground.height(d.x(), d.y());
@@ -124,7 +123,7 @@ double check_terrain(const Scenario& s, const Waypoints& path, std::vector<Viola
   const HeightField& ground = *s.terrain;
   thread_local std::vector<std::pair<double, std::size_t>> deferred;
   deferred.clear();
-  double min_clearance = kInf;
+  double min_clearance = kInfinity;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const Vec3 &a = path[j], &b = path[j + 1];
     const double top = ground.max_height_in(std::min(a.x(), b.x()), std::max(a.x(), b.x()),

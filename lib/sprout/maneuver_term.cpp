@@ -4,13 +4,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "sprout/constants.hpp"
 #include "sprout/path_angles.hpp"
 #include "sprout/standard_terms.hpp"
 
 namespace sprout {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // sqrt(a^2 + e^2) - e and its derivative with respect to a.
 double soft_angle(double a, double e, double& da) {
@@ -38,8 +37,8 @@ double pitch_angle(const Waypoints& p, std::size_t j) {
 }
 
 double ManeuverTerm::value(const Scenario& s, const Waypoints& path) const {
-  const double yaw_scale = s.maneuver.yaw_coeff / (s.uav.max_yaw_deg * kDegree);
-  const double pitch_scale = s.maneuver.pitch_coeff / (s.uav.max_pitch_deg * kDegree);
+  const double yaw_scale = s.maneuver.yaw_coeff / (s.uav.max_yaw_deg * kRadiansPerDegree);
+  const double pitch_scale = s.maneuver.pitch_coeff / (s.uav.max_pitch_deg * kRadiansPerDegree);
   double total = 0;
   for (std::size_t j = 1; j + 1 < path.size(); ++j) total += yaw_scale * yaw_angle(path, j);
   for (std::size_t j = 0; j + 1 < path.size(); ++j) total += pitch_scale * pitch_angle(path, j);
@@ -49,8 +48,8 @@ double ManeuverTerm::value(const Scenario& s, const Waypoints& path) const {
 // The yaw uses turn_angle (the arccos's angle without its infinite slope at 0), then rounds the
 // kink of |angle| at 0.
 double ManeuverTerm::surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const {
-  const double yaw_scale = s.maneuver.yaw_coeff / (s.uav.max_yaw_deg * kDegree);
-  const double pitch_scale = s.maneuver.pitch_coeff / (s.uav.max_pitch_deg * kDegree);
+  const double yaw_scale = s.maneuver.yaw_coeff / (s.uav.max_yaw_deg * kRadiansPerDegree);
+  const double pitch_scale = s.maneuver.pitch_coeff / (s.uav.max_pitch_deg * kRadiansPerDegree);
   const double e = options_.angle_smoothing;
   double total = 0;
   for (std::size_t j = 1; j + 1 < path.size(); ++j) {

@@ -7,12 +7,11 @@
 #include <stdexcept>
 
 #include "sprout/check_nodes.hpp"
+#include "sprout/constants.hpp"
 #include "sprout/path_angles.hpp"
 
 namespace sprout {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 void put(double* g, std::size_t slot, const Vec3& v) {
   if (!g) return;
@@ -204,7 +203,7 @@ double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, d
     put(g, 1, Vec3(g1.x() - g2.x(), g1.y() - g2.y(), 0));
     put(g, 2, Vec3(g2.x(), g2.y(), 0));
   }
-  return phi - scenario_.uav.max_yaw_deg * kDegree;
+  return phi - scenario_.uav.max_yaw_deg * kRadiansPerDegree;
 }
 
 double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
@@ -214,7 +213,7 @@ double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p,
     put(g, 0, -dtheta);
     put(g, 1, dtheta);
   }
-  return theta - scenario_.uav.max_pitch_deg * kDegree;
+  return theta - scenario_.uav.max_pitch_deg * kRadiansPerDegree;
 }
 
 }  // namespace sprout

@@ -5,12 +5,11 @@
 #include <limits>
 
 #include "sprout/bspline.hpp"
+#include "sprout/constants.hpp"
 #include "sprout/feasibility_penalty.hpp"
 
 namespace sprout {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double rank_key(const Candidate& c, Ranking ranking) {
   return ranking == Ranking::cost ? c.evaluation.total : c.evaluation.term("length");
@@ -51,7 +50,7 @@ SeedRecorder::SeedRecorder(const Problem& problem, const SeedRequest& request, R
   // smallest hard radius (or 2 % of the start-target distance without threats): a path on the
   // other side of a threat is always further away than that.
   const Scenario& s = problem.scenario();
-  double smallest = kInf;
+  double smallest = kInfinity;
   for (const auto& z : s.zones) smallest = std::min(smallest, z.radii.hard);
   distinct_distance_ = std::isfinite(smallest) ? smallest : 0.02 * (s.target - s.start).norm();
 }
@@ -83,7 +82,7 @@ void SeedRecorder::end_iteration() {
 }
 
 double SeedRecorder::best() const {
-  return pool_.empty() ? kInf : pool_.front().evaluation.total;
+  return pool_.empty() ? kInfinity : pool_.front().evaluation.total;
 }
 
 Evaluation SeedRecorder::evaluate(const Waypoints& path) {

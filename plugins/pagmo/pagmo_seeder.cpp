@@ -13,7 +13,8 @@
 namespace sprout::pagmo_plugin {
 namespace {
 
-constexpr std::size_t kMaxGenerations = std::numeric_limits<unsigned>::max();
+// pagmo counts generations in an unsigned.
+constexpr std::size_t kPagmoGenerationLimit = std::numeric_limits<unsigned>::max();
 
 // Generations a whole-run algorithm is given after the initial population: the iterations left,
 // or fewer when the evaluation budget runs out first (so that GWO's schedule ends with the budget).
@@ -23,7 +24,7 @@ std::size_t planned_generations(const Budget& budget, std::size_t spent, std::si
     const std::size_t left = budget.evaluations > spent ? budget.evaluations - spent : 0;
     generations = std::min(generations, (left + per_gen - 1) / per_gen);
   }
-  return std::min(generations, kMaxGenerations);
+  return std::min(generations, kPagmoGenerationLimit);
 }
 
 }  // namespace

@@ -18,8 +18,8 @@
 namespace sprout::pagmo_plugin {
 namespace {
 
-constexpr std::size_t kMaxGenerations = 1000000;
-constexpr std::size_t kMaxPopulation = 100000;
+constexpr std::size_t kMaxParetoGenerations = 1000000;
+constexpr std::size_t kMaxParetoPopulation = 100000;
 
 pagmo::algorithm make_algorithm(const ParetoRequest& r) {
   const unsigned seed = pagmo_seed(r.seed, 1);
@@ -48,13 +48,13 @@ void check_pareto_request(const ParetoRequest& r) {
   if (r.algorithm != "nsga2" && r.algorithm != "moead") {
     throw InputError("--algorithm", "must be nsga2 or moead, not '" + r.algorithm + "'");
   }
-  if (r.population < 8 || r.population > kMaxPopulation) {
+  if (r.population < 8 || r.population > kMaxParetoPopulation) {
     throw InputError("--population", "must be between 8 and 100000");
   }
   if (r.algorithm == "nsga2" && r.population % 4 != 0) {
     throw InputError("--population", "NSGA-II needs a multiple of 4");
   }
-  if (r.generations < 1 || r.generations > kMaxGenerations) {
+  if (r.generations < 1 || r.generations > kMaxParetoGenerations) {
     throw InputError("--generations", "must be between 1 and 1000000");
   }
 }

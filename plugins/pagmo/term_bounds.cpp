@@ -4,12 +4,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sprout/constants.hpp"
 #include "sprout/input_error.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 double bound_of(const std::string& term, const Scenario& s) {
   const double segments = static_cast<double>(s.evaluation.samples) - 1.0;
@@ -24,9 +23,10 @@ double bound_of(const std::string& term, const Scenario& s) {
     return length_max * per_metre;
   }
   if (term == "maneuver") {
-    const double yaw = s.maneuver.yaw_coeff * std::numbers::pi / (s.uav.max_yaw_deg * kDegree);
+    const double yaw =
+        s.maneuver.yaw_coeff * std::numbers::pi / (s.uav.max_yaw_deg * kRadiansPerDegree);
     const double pitch =
-        s.maneuver.pitch_coeff * (std::numbers::pi / 2) / (s.uav.max_pitch_deg * kDegree);
+        s.maneuver.pitch_coeff * (std::numbers::pi / 2) / (s.uav.max_pitch_deg * kRadiansPerDegree);
     return (segments - 1.0) * yaw + segments * pitch;
   }
   // The penalty form ranks every feasible path below every infeasible one through this bound

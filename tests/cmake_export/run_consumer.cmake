@@ -19,10 +19,17 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# A sanitized sprout (SPROUT_SANITIZE) needs a consumer instrumented alike: its libraries call
+# the sanitizers' runtime, which only an instrumented program links.
+set(sanitize)
+if(SANITIZE_FLAGS)
+  set(sanitize "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}"
+               "-DCMAKE_MODULE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+endif()
 # No headers of the source tree or the build tree: only what was installed.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${sanitize})
 run(${CMAKE_COMMAND} --build ${build} -j2)
 run(${build}/consumer)
 message(STATUS "${last_output}")

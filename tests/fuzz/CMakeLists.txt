@@ -11,7 +11,7 @@ target_include_directories(sprout_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_compile_options(sprout_core_fuzz PRIVATE ${SPROUT_FUZZ_FLAGS})
 target_link_libraries(sprout_core_fuzz
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL sprout_warnings)
+  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB ${CMAKE_DL_LIBS} sprout_warnings)
 
 foreach(input scenario path dem)
   add_executable(fuzz_${input} fuzz_${input}.cpp fuzz_inputs.cpp)

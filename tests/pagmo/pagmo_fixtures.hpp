@@ -12,11 +12,6 @@
 
 namespace sprout::test {
 
-inline Problem paper_problem() {
-  static const Problem problem{std::make_shared<const Objective>(paper()), SplineSpec{}};
-  return problem;
-}
-
 // Feasible decision vectors on `paper`: sprout PSO's candidates (a small swarm, fixed seed),
 // which it scores from their control points, so the B-spline of each is its feasible path.
 // (MSPGPP's candidates carry least-squares control points of their grown paths, whose spline may

@@ -8,6 +8,7 @@
 #include "builtin_refiners.hpp"
 #include "builtin_seeders.hpp"
 #include "conformance_registry.hpp"
+#include "scenario_fixtures.hpp"
 #include "sprout/planner.hpp"
 #include "sprout/scenario_io.hpp"
 
@@ -18,10 +19,7 @@ namespace {
 constexpr double kLimit = 1.0;      // seconds
 constexpr double kTolerance = 0.1;  // relative
 
-Problem paper_problem() {
-  auto scenario = std::make_shared<const Scenario>(resolve_scenario("paper"));
-  return Problem{std::make_shared<const Objective>(scenario), SplineSpec{}};
-}
+using test::paper_problem;
 
 // Wall time of a plan whose iteration and evaluation budgets cannot end it first.
 double timed_plan(const Problem& problem, const std::string& seeder_name,
