@@ -152,7 +152,8 @@ TEST_CASE("pareto: bad input is one line naming the option, exit 2, no folder") 
       {"pareto paper", "--out"},
       {"pareto nowhere.json" + out, "nowhere.json"},
   };
-  for (const auto& [args, word] : cases) {
+  for (const auto& [arguments, word] : cases) {
+    const std::string& args = arguments;  // clang cannot capture a structured binding (CAPTURE)
     CAPTURE(args);
     test::check_bad_input(test::run_sprout(dir, args), {word});
     CHECK_FALSE(std::filesystem::exists(dir.file("o")));
