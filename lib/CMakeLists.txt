@@ -8,7 +8,8 @@ target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # GeographicLib places the local frame on the Earth for mission files (geo_reference.cpp).
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)  # GLOBAL: tests/fuzz
+# GLOBAL: the fuzzers' own copy of the core (tests/fuzz/) links it too.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)
 # ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp).
 target_link_libraries(sprout_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

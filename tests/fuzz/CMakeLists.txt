@@ -1,8 +1,7 @@
 # libFuzzer targets (clang only): the scenario parser, the path-file parser and the DEM reader.
 # Their code is in fuzz_inputs.cpp; scripts/fuzz runs them. The core library is compiled once more
 # for them, with coverage instrumentation, so that the ordinary tests do not pay for it.
-set(SPROUT_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+set(SPROUT_FUZZ_FLAGS -fsanitize=fuzzer-no-link ${SPROUT_SANITIZE_COMPILE_FLAGS})
 get_target_property(SPROUT_CORE_FUZZ_SOURCES sprout_core SOURCES)
 # Benchmark reports and figures are never reached from the fuzzed inputs.
 list(FILTER SPROUT_CORE_FUZZ_SOURCES EXCLUDE REGEX "/(bench_[a-z_]+|svg_figures)\\.cpp$")
