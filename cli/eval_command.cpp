@@ -8,6 +8,7 @@
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "sprout/evaluation_json.hpp"
+#include "sprout/route.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/path_io.hpp"
 #include "sprout/plan_figure.hpp"
@@ -40,6 +41,7 @@ int run_eval(const EvalOptions& o) {
   nlohmann::json report = evaluation_to_json(evaluation);
   report["scenario"] = scenario->name;
   report["waypoints"] = path.size();
+  report["route"] = route_of(*scenario, path);
   report["weights"] = weights_json(*objective);
   if (o.exports.wants_mission() && !evaluation.feasible) {
     throw InputError(o.path_file.empty() ? "--straight" : "--path",

@@ -118,11 +118,11 @@ int main() {
           ->seed(problem, sprout::SeedRequest{/*seed=*/1, sprout::Budget{100, 0, 0}, 1});
   if (!seeded.found()) return 1;
 
-  // x0: the seed's control points. MSPGPP grows a polyline and fits the B-spline to it, so the
-  // spline of x0 is close to the seed's path but not the same; the seed's own exact Z is the bar.
+  // x0: the seed's control points. A candidate carries its own spline, with as many control
+  // points as its path needs (12 or more): the spline of x0 is the seed's path.
   const sprout::Candidate& seed = seeded.candidates.front();
   const double z_seed = seed.evaluation.total;
-  const sprout::FlatObjective f(objective, problem.spline.control_points, problem.spline.degree);
+  const sprout::FlatObjective f(objective, seed.control_points.size(), problem.spline.degree);
   const std::vector<double> x0 = f.to_vector(seed.control_points);
   const sprout::Evaluation start = f.evaluate(x0.data());
   std::printf("MSPGPP seed: exact Z = %.2f; its B-spline (x0, %zu coordinates): %s, Z = %.2f\n",

@@ -138,16 +138,15 @@ class NloptRefiner final : public Refiner {
     std::optional<Waypoints> refined;
     std::string note;
     try {
-      const FlatObjective flat(problem.objective, problem.spline.control_points,
+      // The seed's own spline, however many control points it has: its samples are its path.
+      const FlatObjective flat(problem.objective, seed.control_points.size(),
                                problem.spline.degree);
       nlopt_detail::NloptTask task{
           flat, nlopt_detail::nlopt_bounds(flat), nullptr, {}, flat.to_vector(seed.control_points)};
       std::optional<PathConstraints> constraints;
       if (algorithm_.constrained) {
         ConstraintOptions options = constraint_options_;
-        // The threats near the spline the solver starts from. A seeder's candidate.path need
-        // not be that spline: MSPGPP fits the 12 control points to a path it grew with more,
-        // and the two lie up to 240 m apart on the paper scenario.
+        // The threats near the spline the solver starts from (the candidate's path).
         options.active_near = flat.path(task.x0.data());
         constraints.emplace(problem.scenario(), problem.scenario().evaluation.samples,
                             std::move(options));

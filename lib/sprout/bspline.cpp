@@ -1,5 +1,6 @@
 #include "sprout/bspline.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -229,6 +230,54 @@ Waypoints fit_control_points(const Waypoints& polyline, std::size_t control_poin
   require(qr.rank() == columns, "fit_control_points: the samples do not determine the spline");
   const Eigen::MatrixXd solution = qr.solve(rhs);  // x, y, z are independent right-hand sides
   for (Eigen::Index j = 0; j < columns; ++j) {
+    control[static_cast<std::size_t>(j) + 1] = solution.row(j).transpose();
+  }
+  return control;
+}
+
+Waypoints fit_to_samples(const Waypoints& samples, std::size_t control_points, int degree) {
+  require_valid_spline(control_points, degree, "fit_to_samples");
+  require(samples.size() >= control_points,
+          "fit_to_samples: need at least as many samples as control points");
+  const BSplineBasis basis(control_points, degree, samples.size());
+  Waypoints control(control_points, Vec3::Zero());
+  control.front() = samples.front();
+  control.back() = samples.back();
+  const std::size_t interior = control_points - 2;
+  if (interior == 0) return control;
+
+  // The normal equations of B * C ~= P with C_0 and C_{M-1} pinned. Each row of B has at most
+  // p + 1 weights, so B^T B is banded and built in O(N p^2); its Cholesky factor is small. With
+  // M = N the system is square and the spline interpolates the samples.
+  const auto n = static_cast<Eigen::Index>(interior);
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+  const auto width = static_cast<std::size_t>(degree + 1);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const std::size_t first = basis.first_column(i);
+    const double* w = basis.weights(i);
+    Vec3 target = samples[i];
+    for (std::size_t a = 0; a < width; ++a) {
+      const std::size_t column = first + a;
+      if (column == 0) target -= w[a] * control.front();
+      if (column == control_points - 1) target -= w[a] * control.back();
+    }
+    for (std::size_t a = 0; a < width; ++a) {
+      const std::size_t ca = first + a;
+      if (ca == 0 || ca >= control_points - 1 || w[a] == 0) continue;
+      const auto ra = static_cast<Eigen::Index>(ca - 1);
+      rhs.row(ra) += w[a] * target.transpose();
+      for (std::size_t b = 0; b < width; ++b) {
+        const std::size_t cb = first + b;
+        if (cb == 0 || cb >= control_points - 1) continue;
+        normal(ra, static_cast<Eigen::Index>(cb - 1)) += w[a] * w[b];
+      }
+    }
+  }
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(normal);
+  require(cholesky.info() == Eigen::Success, "fit_to_samples: the samples do not determine the spline");
+  const Eigen::MatrixXd solution = cholesky.solve(rhs);
+  for (Eigen::Index j = 0; j < n; ++j) {
     control[static_cast<std::size_t>(j) + 1] = solution.row(j).transpose();
   }
   return control;

@@ -57,6 +57,13 @@ Waypoints resample_by_arc_length(const Waypoints& polyline, std::size_t count);
 Waypoints fit_control_points(const Waypoints& polyline, std::size_t control_points, int degree,
                              std::size_t fit_samples = 200);
 
+// Least-squares fit of M control points to N samples taken as the curve's own samples, at
+// u_i = i/(N-1) as BSplineBasis(M, p, N) samples it: the ends pinned, nothing resampled. With
+// M = N the spline interpolates them, so the fit of a sampled spline's own waypoints with as many
+// control points as the spline had gives that spline back. Throws std::invalid_argument on the
+// BSplineBasis conditions or when N < M.
+Waypoints fit_to_samples(const Waypoints& samples, std::size_t control_points, int degree);
+
 // The paper's eq. 29 as printed: a Bezier curve of degree n = control.size()-1 through the
 // Bernstein polynomials, sampled at u = 0, 1/(count-1), ..., 1 (evaluated by de Casteljau, which is
 // stable at high degree where binomial coefficients overflow). Throws std::invalid_argument if

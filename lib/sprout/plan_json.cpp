@@ -32,6 +32,8 @@ json refine_reports(const RefineResult& refined, std::size_t& evaluations) {
     reports.push_back({{"before", finite_or_null(r.before)},
                        {"after", finite_or_null(r.after)},
                        {"accepted", r.accepted},
+                       {"route_before", r.route_before},
+                       {"route_after", r.route_after},
                        {"status", r.status},
                        {"message", r.message},
                        {"iterations", r.iterations},
@@ -76,6 +78,7 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
     timing["refine_candidates"] = refine_times;
   }
   out["stages"] = stages;
+  out["seed_route"] = result.seeding.found() ? json(result.seeding.candidates.front().route) : json(nullptr);
   out["seed_path"] = result.seeding.found() ? points_to_json(result.seeding.candidates.front().path)
                                             : json(nullptr);
   out["timing_ms"] = timing;

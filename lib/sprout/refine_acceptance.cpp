@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sprout/bspline.hpp"
+#include "sprout/route.hpp"
 
 namespace sprout {
 
@@ -13,6 +14,7 @@ Candidate accept_refinement(const Problem& problem, const Candidate& seed,
   report.before = seed.evaluation.total;
   report.after = seed.evaluation.total;
   report.accepted = false;
+  report.route_before = report.route_after = seed.route;
   if (!refined_controls) {
     if (report.message.empty()) report.message = "the solver returned no usable point; seed kept";
     return seed;
@@ -43,6 +45,8 @@ Candidate accept_refinement(const Problem& problem, const Candidate& seed,
   }
   report.after = refined.evaluation.total;
   report.accepted = true;
+  refined.route = route_of(s, refined.path);
+  report.route_after = refined.route;
   if (report.message.empty()) report.message = "accepted";
   return refined;
 }

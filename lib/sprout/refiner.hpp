@@ -25,6 +25,7 @@ struct RefineReport {
   double before = 0;      // exact Z of the seed
   double after = 0;       // exact Z of what the refiner returned for it (the seed's if rejected)
   bool accepted = false;  // the refined path replaced the seed
+  std::string route_before, route_after;  // the seed's route and the kept path's (route.hpp)
   std::string status;     // the solver's status word, e.g. "success", "maxeval", "failure"
   std::string message;    // why, in a sentence (always set when not accepted)
   std::size_t iterations = 0, evaluations = 0;

@@ -20,10 +20,12 @@ nlohmann::json seed_result_to_json(const SeedResult& r) {
     out = evaluation_to_json(best->evaluation);
     out["path"] = points_to_json(best->path);
     out["control_points"] = points_to_json(best->control_points);
+    out["route"] = best->route;
   } else {
     out["feasible"] = false;
     out["path"] = nullptr;
     out["control_points"] = nullptr;
+    out["route"] = nullptr;
   }
   if (r.found()) {
     out["status"] = "feasible";
@@ -50,6 +52,8 @@ nlohmann::json seed_result_to_json(const SeedResult& r) {
   for (const auto& c : r.candidates) {
     candidates.push_back({{"total", finite_or_null(c.evaluation.total)},
                           {"length", c.evaluation.term("length")},
+                          {"route", c.route},
+                          {"control_points", c.control_points.size()},
                           {"iteration", c.iteration}});
   }
   out["candidates"] = candidates;

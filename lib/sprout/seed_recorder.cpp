@@ -7,6 +7,7 @@
 #include "sprout/bspline.hpp"
 #include "sprout/constants.hpp"
 #include "sprout/feasibility_penalty.hpp"
+#include "sprout/route.hpp"
 
 namespace sprout {
 namespace {
@@ -16,14 +17,6 @@ double rank_key(const Candidate& c, Ranking ranking) {
 }
 
 }  // namespace
-
-double mean_waypoint_distance(const Waypoints& a, const Waypoints& b) {
-  const std::size_t n = std::min(a.size(), b.size());
-  if (n == 0) return 0;
-  double total = 0;
-  for (std::size_t i = 0; i < n; ++i) total += (a[i] - b[i]).norm();
-  return total / static_cast<double>(n);
-}
 
 std::size_t SeedResult::iterations_to_within(double tolerance) const {
   if (!found() || history.empty()) return 0;
@@ -45,15 +38,7 @@ SeedRecorder::SeedRecorder(const Problem& problem, const SeedRequest& request, R
       basis_(problem.spline.control_points, problem.spline.degree,
              problem.scenario().evaluation.samples),
       started_(std::chrono::steady_clock::now()),
-      ranking_(ranking) {
-  // Two candidates count as the same path when their waypoints lie, on average, closer than the
-  // smallest hard radius (or 2 % of the start-target distance without threats): a path on the
-  // other side of a threat is always further away than that.
-  const Scenario& s = problem.scenario();
-  double smallest = kInfinity;
-  for (const auto& z : s.zones) smallest = std::min(smallest, z.radii.hard);
-  distinct_distance_ = std::isfinite(smallest) ? smallest : 0.02 * (s.target - s.start).norm();
-}
+      ranking_(ranking) {}
 
 double SeedRecorder::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -90,45 +75,67 @@ Evaluation SeedRecorder::evaluate(const Waypoints& path) {
   return problem_.objective->evaluate(path);
 }
 
-double SeedRecorder::offer_controls(const Waypoints& control_points) {
-  const Scenario& s = problem_.scenario();
+Candidate SeedRecorder::spline_candidate(const Waypoints& control_points) {
   Candidate c;
   c.control_points = control_points;
   c.path = control_points.size() == basis_.control_points()
                ? basis_.evaluate(control_points)
-               : BSplineBasis(control_points.size(), problem_.spline.degree, s.evaluation.samples)
+               : BSplineBasis(control_points.size(), problem_.spline.degree,
+                              problem_.scenario().evaluation.samples)
                      .evaluate(control_points);
   c.evaluation = evaluate(c.path);
   c.iteration = iteration();
+  return c;
+}
+
+double SeedRecorder::offer_controls(const Waypoints& control_points) {
+  Candidate c = spline_candidate(control_points);
   const double z = c.evaluation.total;
   offer(std::move(c));
   return z;
 }
 
 double SeedRecorder::offer_path(const Waypoints& path) {
-  Candidate c;
-  c.path = path;
-  c.control_points =
-      fit_control_points(path, problem_.spline.control_points, problem_.spline.degree);
-  c.evaluation = evaluate(c.path);
-  c.iteration = iteration();
-  const double z = c.evaluation.total;
-  offer(std::move(c));
-  return z;
-}
-
-bool SeedRecorder::distinct(const Waypoints& a, const Waypoints& b) const {
-  return mean_waypoint_distance(a, b) >= distinct_distance_;
+  const Evaluation original = evaluate(path);
+  const std::size_t n = path.size();
+  const int degree = problem_.spline.degree;
+  const std::size_t least = static_cast<std::size_t>(degree) + 1;
+  // Too few waypoints for a spline of this degree: the polyline is scored as it is, and a
+  // refiner cannot start from it (it has no control points to move).
+  if (n < least) {
+    Candidate c;
+    c.path = path;
+    c.evaluation = original;
+    c.iteration = iteration();
+    offer(std::move(c));
+    return original.total;
+  }
+  for (std::size_t m = std::clamp(problem_.spline.control_points, least, n);; m = std::min(2 * m, n)) {
+    Candidate c = spline_candidate(fit_to_samples(path, m, degree));
+    const bool faithful =
+        !original.feasible ||
+        (c.evaluation.feasible && std::fabs(c.evaluation.total - original.total) <=
+                                      kFitTolerance * std::fabs(original.total));
+    if (faithful || m == n) {
+      const double z = c.evaluation.total;
+      offer(std::move(c));
+      return z;
+    }
+  }
 }
 
 void SeedRecorder::sort_pool() {
+  // Ties (equal keys) go by route, so that the order does not depend on the order of offers.
   std::stable_sort(pool_.begin(), pool_.end(), [&](const Candidate& x, const Candidate& y) {
-    return rank_key(x, ranking_) < rank_key(y, ranking_);
+    const double kx = rank_key(x, ranking_), ky = rank_key(y, ranking_);
+    if (kx != ky) return kx < ky;
+    return x.route < y.route;
   });
 }
 
-// Keeps the k best feasible candidates, pairwise distinct: a newcomer close to a pool member
-// replaces it only when better; otherwise it is dropped.
+// Keeps the best feasible candidate of each route, at most k routes: a newcomer on a route the
+// pool holds replaces that route's candidate only when better; a new route joins when the pool
+// has room or it beats the pool's worst.
 void SeedRecorder::offer(Candidate c) {
   if (!c.evaluation.feasible) {
     ++infeasible_offers_;
@@ -136,24 +143,18 @@ void SeedRecorder::offer(Candidate c) {
     const double penalty = feasibility_penalty(problem_.scenario(), c.path, nullptr);
     if (least_infeasible_.empty() || penalty < least_penalty_) {
       least_penalty_ = penalty;
+      c.route = route_of(problem_.scenario(), c.path);
       least_infeasible_.assign(1, std::move(c));
     }
     return;
   }
   least_infeasible_.clear();
+  c.route = route_of(problem_.scenario(), c.path);
   for (auto& member : pool_) {
-    if (distinct(member.path, c.path)) continue;
-    if (rank_key(c, ranking_) < rank_key(member, ranking_)) member = std::move(c);
-    sort_pool();
-    // A replacement may now sit close to another member; keep the better of such pairs.
-    for (std::size_t i = 0; i < pool_.size(); ++i) {
-      for (std::size_t j = i + 1; j < pool_.size();) {
-        if (!distinct(pool_[i].path, pool_[j].path)) {
-          pool_.erase(pool_.begin() + static_cast<long>(j));
-        } else {
-          ++j;
-        }
-      }
+    if (member.route != c.route) continue;
+    if (rank_key(c, ranking_) < rank_key(member, ranking_)) {
+      member = std::move(c);
+      sort_pool();
     }
     return;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The bookkeeping every seeder shares: the budget (iterations, evaluations, wall time), exact
-// scoring of candidate paths, the pool of the k best distinct candidates, and the history.
+// scoring of candidate paths, the pool of routes (the best candidate of each of up to k routes,
+// route.hpp), and the history. Every candidate it keeps is a spline whose samples are its path.
 #include <chrono>
 
 #include "sprout/bspline.hpp"
@@ -22,16 +23,23 @@ class SeedRecorder {
   // Call once per completed iteration: appends the best Z so far to the history.
   void end_iteration();
 
-  // Scores a candidate given as B-spline control points (SplineSpec, start and target pinned):
-  // samples it, evaluates it exactly (one evaluation), and offers it to the pool. Returns Z.
+  // Scores a candidate given as B-spline control points (the problem's degree, any number of
+  // them, start and target pinned): samples it, evaluates it exactly (one evaluation), and
+  // offers it to the pool. Returns Z.
   double offer_controls(const Waypoints& control_points);
-  // Scores a candidate given as a path of exactly evaluation.samples waypoints; its control points
-  // are fitted to it (least squares, pinned ends). Returns Z.
+  // Scores a candidate given as a path of exactly evaluation.samples waypoints. The candidate is
+  // the spline fitted to it (fit_to_samples) with SplineSpec's control points, doubled while the
+  // fit's exact Z strays more than kFitTolerance from the path's or the fit is infeasible where
+  // the path is feasible, up to one control point per waypoint, where the spline interpolates
+  // the path. An evaluation for the path and one per fit. Returns the candidate's Z.
   double offer_path(const Waypoints& path);
+  static constexpr double kFitTolerance = 0.005;
   // An exact evaluation a seeder makes for its own search (counted against the budget).
   Evaluation evaluate(const Waypoints& path);
 
   double best() const;  // Z of the pool's first candidate, +inf if none
+  // The pool as it stands: the best candidate of each route seen, best first.
+  const std::vector<Candidate>& pool() const { return pool_; }
   std::size_t evaluations() const { return evaluations_; }
   std::size_t iteration() const { return iterations_ + 1; }  // the one now running, 1-based
   const Problem& problem() const { return problem_; }
@@ -39,9 +47,9 @@ class SeedRecorder {
   SeedResult finish();
 
  private:
+  Candidate spline_candidate(const Waypoints& control_points);
   void offer(Candidate candidate);
   void sort_pool();
-  bool distinct(const Waypoints& a, const Waypoints& b) const;
   double elapsed() const;
 
   const Problem& problem_;
@@ -50,7 +58,6 @@ class SeedRecorder {
   std::chrono::steady_clock::time_point started_;
   std::size_t iterations_ = 0, evaluations_ = 0;
   std::string stop_reason_ = "iterations";
-  double distinct_distance_;
   Ranking ranking_;
   std::size_t infeasible_offers_ = 0;
   std::vector<Candidate> pool_;
@@ -58,8 +65,5 @@ class SeedRecorder {
   double least_penalty_ = 0;
   std::vector<double> history_;
 };
-
-// Mean distance between corresponding waypoints of two paths of equal length.
-double mean_waypoint_distance(const Waypoints& a, const Waypoints& b);
 
 }  // namespace sprout

@@ -36,18 +36,21 @@ struct Budget {
 struct SeedRequest {
   std::uint64_t seed = 1;
   Budget budget;
-  std::size_t candidates = 5;  // k: how many distinct candidates to return at most
+  std::size_t candidates = 5;  // k: at most this many candidates, each the best of its route
 };
 
 struct Candidate {
-  Waypoints path;             // exactly evaluation.samples waypoints, start ... target
-  Waypoints control_points;   // the B-spline (SplineSpec) that a refiner starts from
-  Evaluation evaluation;      // exact
+  // The clamped B-spline of the problem's degree that a refiner starts from: any number of
+  // control points (SplineSpec's is the least a seeder offers), start and target pinned.
+  Waypoints control_points;
+  Waypoints path;             // those control points sampled at evaluation.samples waypoints
+  Evaluation evaluation;      // exact, of path
+  std::string route;          // route_of(scenario, path): how it passes each threat (route.hpp)
   std::size_t iteration = 0;  // the iteration (1-based) that found it
 };
 
 struct SeedResult {
-  // Feasible candidates, best exact Z first, pairwise distinct (see SeedRecorder).
+  // Feasible candidates, best exact Z first, each on a route of its own (see SeedRecorder).
   std::vector<Candidate> candidates;
   // When no feasible path was found: the least infeasible one seen (for the report), if any.
   std::vector<Candidate> best_infeasible;

@@ -60,8 +60,14 @@ pagmo::population MspgppAlgorithm::evolve(pagmo::population pop) const {
                  SeedRequest{seed_ + calls_++, Budget{iterations_, 0, 0}, candidates_});
   last_evaluations_ = r.evaluations;
   std::vector<pagmo::vector_double> xs, fs;
+  const SplineSpec& spline = udp.model().problem().spline;
   for (const Candidate& c : r.candidates) {
-    xs.push_back(inside_bounds(udp, c.control_points));
+    // pagmo's decision vectors have one size: a candidate carried by more control points enters
+    // as the spline of the problem's count that fits its path best.
+    xs.push_back(inside_bounds(udp, c.control_points.size() == spline.control_points
+                                        ? c.control_points
+                                        : fit_to_samples(c.path, spline.control_points,
+                                                         spline.degree)));
     fs.push_back(pop.get_problem().fitness(xs.back()));
   }
   last_entered_ = merge_into(pop, xs, fs);

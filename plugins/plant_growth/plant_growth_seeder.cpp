@@ -43,7 +43,7 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
                !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
             const Waypoints tight =
                 fit_control_points(raw, m, spline.degree, std::max<std::size_t>(200, 2 * m));
-            z = recorder.offer_path(BSplineBasis(m, spline.degree, n).evaluate(tight));
+            z = recorder.offer_controls(tight);
           }
         }
         if (!std::isfinite(z)) recorder.offer_path(resample_by_arc_length(raw, n));
