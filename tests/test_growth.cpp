@@ -1,8 +1,10 @@
 // One plant-growth run (paper §III-A steps 1-6, §III-B threat sphere, §III-C avoidance cone).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <numbers>
 
 #include "plant_growth/avoidance_cone.hpp"
@@ -145,11 +147,24 @@ TEST_CASE("growth: the light field dims shadowed cubes and darkens cubes inside 
   const Scenario s = small_scenario(nlohmann::json::array(
       {{{"center", {0, 3, 50}}, {"radius", 9}, {"hard_radius", 9}, {"danger_radius", 20}}}));
   const ObstacleModel model(s, false);
-  LightField field(model, 50, 10, 0.5);
+  const CubeLattice lattice(50, 10);
+  LightField field(model, lattice, 0.5);
   const Vec3 bud(-20, 3, 50);
   field.illuminate(bud);
   REQUIRE(field.size() > 0);
   REQUIRE(field.lit_count() > 0);
+  // illuminate() lights only as many cubes as the brightest need; complete() lights them all,
+  // and the brightest it found must be the complete field's.
+  std::vector<std::size_t> lazy;
+  for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
+  CHECK(field.evaluations() < field.size());
+  field.complete();
+  std::vector<std::size_t> by_light(field.size());
+  std::iota(by_light.begin(), by_light.end(), std::size_t{0});
+  std::stable_sort(by_light.begin(), by_light.end(),
+                   [&](std::size_t a, std::size_t b) { return field.light(a) > field.light(b); });
+  by_light.resize(lazy.size());
+  CHECK(lazy == by_light);
   double lit_sum = 0;
   int dark = 0, shadowed = 0;
   for (std::size_t c = 0; c < field.size(); ++c) {

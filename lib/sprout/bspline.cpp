@@ -1,7 +1,6 @@
 #include "sprout/bspline.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -205,34 +204,7 @@ Waypoints fit_control_points(const Waypoints& polyline, std::size_t control_poin
   require(polyline.size() >= 2, "fit_control_points: need at least 2 polyline points");
   require(fit_samples >= control_points,
           "fit_control_points: fit_samples must be at least the number of control points");
-
-  const Waypoints targets = resample_by_arc_length(polyline, fit_samples);
-  Waypoints control(control_points, Vec3::Zero());
-  control.front() = polyline.front();
-  control.back() = polyline.back();
-  const std::size_t interior = control_points - 2;
-  if (interior == 0) return control;
-
-  // B * C ~= Q with C_0 and C_{M-1} known: move their contribution to the right-hand side and
-  // solve the remaining columns by QR, which is better conditioned than the normal equations.
-  // Full pivoting: it reveals rank, the system is small and fitted rarely, and unlike the
-  // column-pivoting and plain Householder solvers of Eigen 3.4 it compiles without a false
-  // -Wmaybe-uninitialized under g++ 12 -O2/-O3 (which -Werror would turn into a build failure).
-  const Eigen::MatrixXd basis = BSplineBasis(control_points, degree, fit_samples).dense();
-  const auto rows = static_cast<Eigen::Index>(fit_samples);
-  const auto columns = static_cast<Eigen::Index>(interior);
-  Eigen::MatrixXd rhs(rows, 3);
-  for (Eigen::Index i = 0; i < rows; ++i) {
-    const Vec3 pinned = basis(i, 0) * control.front() + basis(i, basis.cols() - 1) * control.back();
-    rhs.row(i) = (targets[static_cast<std::size_t>(i)] - pinned).transpose();
-  }
-  const Eigen::FullPivHouseholderQR<Eigen::MatrixXd> qr(basis.middleCols(1, columns));
-  require(qr.rank() == columns, "fit_control_points: the samples do not determine the spline");
-  const Eigen::MatrixXd solution = qr.solve(rhs);  // x, y, z are independent right-hand sides
-  for (Eigen::Index j = 0; j < columns; ++j) {
-    control[static_cast<std::size_t>(j) + 1] = solution.row(j).transpose();
-  }
-  return control;
+  return fit_to_samples(resample_by_arc_length(polyline, fit_samples), control_points, degree);
 }
 
 Waypoints fit_to_samples(const Waypoints& samples, std::size_t control_points, int degree) {

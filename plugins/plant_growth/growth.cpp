@@ -34,7 +34,7 @@ Vec3 unit(const Vec3& v) {
   return n > 0 ? Vec3(v / n) : Vec3::Zero();
 }
 
-void check_params(const GrowthParams& p) {
+const GrowthParams& checked(const GrowthParams& p) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("plant growth: ") + what);
   };
@@ -42,17 +42,20 @@ void check_params(const GrowthParams& p) {
   require(std::isfinite(p.bond) && p.bond > 0, "bond must be > 0");
   require(std::isfinite(p.step) && p.step > 0, "step must be > 0");
   require(p.branch_age > 0, "branch_age must be > 0");
+  return p;
 }
 
 class Run {
  public:
-  Run(const Scenario& scenario, const GrowthParams& params, Rng& rng)
+  Run(const Scenario& scenario, const GrowthParams& params, const ObstacleModel& model,
+      const CubeLattice& lattice, const RouteShade* shade, Rng& rng)
       : s_(scenario),
         p_(params),
         rng_(rng),
-        model_(scenario, params.threat_sphere),
-        field_(model_, params.search_radius, params.bond, params.shadow_factor,
-               params.danger_shadow) {}
+        model_(model),
+        field_(model_, lattice, params.shadow_factor, params.danger_shadow) {
+    field_.set_route_shade(shade, params.route_shade);
+  }
 
   GrowthOutcome run() {
     GrowthOutcome out;
@@ -187,7 +190,7 @@ class Run {
   const Scenario& s_;
   const GrowthParams& p_;
   Rng& rng_;
-  ObstacleModel model_;
+  const ObstacleModel& model_;
   LightField field_;
   std::vector<Node> nodes_;
   std::vector<std::size_t> tips_;      // live bud tips (and some dead ones until the next ranking)
@@ -197,9 +200,20 @@ class Run {
 
 }  // namespace
 
+Grower::Grower(const Scenario& scenario, const GrowthParams& params)
+    : scenario_(scenario),
+      params_(checked(params)),
+      model_(scenario, params.threat_sphere),
+      lattice_(params.search_radius, params.bond) {}
+
+GrowthOutcome Grower::grow(Rng& rng, const RouteShade* shade, std::size_t max_cycles) const {
+  GrowthParams params = params_;
+  if (max_cycles > 0) params.max_cycles = std::min(params.max_cycles, max_cycles);
+  return Run(scenario_, params, model_, lattice_, shade, rng).run();
+}
+
 GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rng) {
-  check_params(params);
-  return Run(scenario, params, rng).run();
+  return Grower(scenario, params).grow(rng);
 }
 
 }  // namespace sprout::plant_growth

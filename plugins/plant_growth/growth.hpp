@@ -6,6 +6,9 @@
 #include <cstddef>
 #include <optional>
 
+#include "plant_growth/cube_lattice.hpp"
+#include "plant_growth/obstacle_model.hpp"
+#include "plant_growth/route_shade.hpp"
 #include "sprout/rng.hpp"
 #include "sprout/scenario.hpp"
 #include "sprout/types.hpp"
@@ -37,6 +40,9 @@ struct GrowthParams {
   // The growth cube is drawn among this many brightest cubes (eq. 16 restricted to them); 1
   // always takes the brightest. At most LightField::kBrightest (6).
   std::size_t choice_pool = 1;
+  // Route exploration (sprout's extension, route_shade.hpp): in a run given a RouteShade, the
+  // shaded cubes keep this much of their light.
+  double route_shade = 0.3;
 };
 
 struct GrowthOutcome {
@@ -56,5 +62,21 @@ struct GrowthOutcome {
 // nothing and grows nothing. Throws std::invalid_argument when search_radius, bond or step is not
 // positive and finite, or branch_age is not positive.
 GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rng);
+
+// What the runs of one seeding share: the parameters (checked once, as grow() checks them), the
+// obstacle model and the light field's cube lattice. grow(rng) is one run, as the free function.
+class Grower {
+ public:
+  Grower(const Scenario& scenario, const GrowthParams& params);
+  // One run; in `shade` (when given) the light is dimmed by params.route_shade. max_cycles, when
+  // not 0, tightens params.max_cycles for this run.
+  GrowthOutcome grow(Rng& rng, const RouteShade* shade = nullptr, std::size_t max_cycles = 0) const;
+
+ private:
+  const Scenario& scenario_;
+  GrowthParams params_;
+  ObstacleModel model_;
+  CubeLattice lattice_;
+};
 
 }  // namespace sprout::plant_growth

@@ -15,42 +15,30 @@ constexpr double kMinSquaredDistance = 1e-12;
 
 }  // namespace
 
-LightField::LightField(const ObstacleModel& model, double search_radius, double bond,
+LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
                        double shadow_factor, bool danger_shadow)
     : model_(&model),
-      radius_(search_radius),
+      lattice_(&lattice),
+      radius_(lattice.search_radius()),
       shadow_factor_(shadow_factor),
       start_norm_((model.scenario().target - model.scenario().start).squaredNorm()) {
-  // Eq. 13: i, j, k in [-n, n-1], n = floor(d / bond + 0.5); the cubes whose centre lies in the
-  // ball of radius d form the search range.
-  const int n = static_cast<int>(std::floor(search_radius / bond + 0.5));
-  const double d2 = search_radius * search_radius;
-  for (int i = -n; i < n; ++i) {
-    for (int j = -n; j < n; ++j) {
-      const Column column{(i + 0.5) * bond, (j + 0.5) * bond,
-                          static_cast<std::uint32_t>(offsets_.size()), 0};
-      for (int k = -n; k < n; ++k) {
-        const Vec3 offset(column.dx, column.dy, (k + 0.5) * bond);
-        if (offset.squaredNorm() <= d2) offsets_.push_back(offset);
-      }
-      if (offsets_.size() > column.begin) {
-        columns_.push_back(column);
-        columns_.back().end = static_cast<std::uint32_t>(offsets_.size());
-      }
-    }
-  }
-  light_.assign(offsets_.size(), 0.0);
+  light_.assign(lattice.size(), 0.0);
+  column_ground_.assign(lattice.columns(), 0.0);
+  column_stamp_.assign(lattice.columns(), 0);
   near_zones_.reserve(model.scenario().zones.size());
   shadow_zones_.reserve(model.scenario().zones.size());
   danger_zones_.reserve(model.scenario().zones.size());
   danger_shadow_ = danger_shadow;
 }
 
+// Brighter first; among equal lights the lower index first, whatever order the cubes come in.
 void LightField::keep_brightest(std::uint32_t cube, double light) {
-  if (brightest_count_ == kBrightest && light <= brightest_light_[kBrightest - 1]) return;
+  auto before = [&](double l, std::uint32_t c, std::size_t rank) {
+    return l > brightest_light_[rank] || (l == brightest_light_[rank] && c < brightest_[rank]);
+  };
+  if (brightest_count_ == kBrightest && !before(light, cube, kBrightest - 1)) return;
   std::size_t i = brightest_count_ < kBrightest ? brightest_count_++ : kBrightest - 1;
-  // Strictly brighter moves up: among equal lights the earlier (lower index) cube stays first.
-  for (; i > 0 && brightest_light_[i - 1] < light; --i) {
+  for (; i > 0 && before(light, cube, i - 1); --i) {
     brightest_[i] = brightest_[i - 1];
     brightest_light_[i] = brightest_light_[i - 1];
   }
@@ -58,11 +46,72 @@ void LightField::keep_brightest(std::uint32_t cube, double light) {
   brightest_light_[i] = light;
 }
 
+double LightField::bound(std::size_t cube) const {
+  const Vec3 centre = bud_ + lattice_->offset(cube);
+  return reach2_ / std::max((model_->scenario().target - centre).squaredNorm(), kMinSquaredDistance);
+}
+
+double LightField::ground_under(std::size_t cube, const Vec3& centre) {
+  const std::uint32_t column = lattice_->column(cube);
+  if (column_stamp_[column] != stamp_) {
+    column_ground_[column] = model_->scenario().terrain->height(centre.x(), centre.y());
+    column_stamp_[column] = stamp_;
+  }
+  return column_ground_[column];
+}
+
+// The checks go cheapest first, and once the light is known to end below `floor` (it only ever
+// falls) the rest is skipped: such a cube cannot be among the brightest, and 0 is returned.
+double LightField::cube_light(std::size_t cube, double bound, double floor) {
+  const Scenario& s = model_->scenario();
+  const Vec3 p = bud_ + lattice_->offset(cube);
+  if (p.x() < s.bounds.min.x() || p.x() > s.bounds.max.x() || p.y() < s.bounds.min.y() ||
+      p.y() > s.bounds.max.y() || p.z() < s.bounds.min.z() || p.z() > s.bounds.max.z()) {
+    return 0;
+  }
+  const bool relative = s.altitude.reference == AltitudeReference::terrain;
+  if (!relative && (p.z() < s.altitude.min || p.z() > s.altitude.max)) return 0;
+  for (std::size_t o : near_zones_) {
+    double l = 0;
+    if (s.zones[o].distance(p, l) && l <= model_->radius(o)) return 0;
+  }
+  double light = bound;
+  for (std::size_t o : danger_zones_) {
+    double l = 0;
+    if (s.zones[o].distance(p, l) && l < s.zones[o].radii.danger) {
+      light *= shadow_factor_;  // inside a danger zone: dimmed
+      break;
+    }
+  }
+  if (route_shade_ && route_shade_->covers(p)) light *= route_shade_factor_;
+  if (light < floor) return 0;
+  for (std::size_t o : shadow_zones_) {
+    if (model_->occludes(o, p, s.target)) {
+      light *= shadow_factor_;  // one shadow dims once, however many threats cast it
+      break;
+    }
+  }
+  if (light < floor) return 0;
+  // The terrain last: the bilinear height is the dearest read, and most cubes fly clear of the
+  // block maximum under the bud.
+  if (s.terrain && (relative || p.z() < terrain_floor_)) {
+    const double h = ground_under(cube, p);
+    if (relative && (p.z() - h < s.altitude.min || p.z() - h > s.altitude.max)) return 0;
+    if (p.z() - h < s.uav.safe_radius) return 0;
+  }
+  return light;
+}
+
 void LightField::illuminate(const Vec3& bud) {
   const Scenario& s = model_->scenario();
   const Vec3& target = s.target;
   bud_ = bud;
   total_ = 0;
+  complete_ = false;
+  if (++stamp_ == 0) {  // wrapped: no stale height may pass for this bud's
+    std::fill(column_stamp_.begin(), column_stamp_.end(), 0);
+    stamp_ = 1;
+  }
   brightest_count_ = 0;
 
   // Every cube centre lies within radius_ of the bud, and the distance from a threat to the line
@@ -80,76 +129,57 @@ void LightField::illuminate(const Vec3& bud) {
     if (segment_distance_lower_bound(zone, bud, target) - radius_ <= r) shadow_zones_.push_back(o);
     if (danger_shadow_ && w.norm() - radius_ < zone.radii.danger) danger_zones_.push_back(o);
   }
-
   const HeightField* ground = s.terrain.get();
-  const bool relative = s.altitude.reference == AltitudeReference::terrain;
   // Cubes at or above the terrain's block maximum + R_u cannot touch the ground.
-  const double terrain_floor = ground
-                                   ? ground->max_height_in(bud.x() - radius_, bud.x() + radius_,
-                                                           bud.y() - radius_, bud.y() + radius_) +
-                                         s.uav.safe_radius
-                                   : -std::numeric_limits<double>::infinity();
-  const double reach2 = (target - bud).squaredNorm();  // |T - b|^2, eq. 14's numerator
+  terrain_floor_ = ground ? ground->max_height_in(bud.x() - radius_, bud.x() + radius_,
+                                                  bud.y() - radius_, bud.y() + radius_) +
+                                s.uav.safe_radius
+                          : -std::numeric_limits<double>::infinity();
+  reach2_ = (target - bud).squaredNorm();
 
-  for (const Column& column : columns_) {
-    const double x = bud.x() + column.dx, y = bud.y() + column.dy;
-    if (x < s.bounds.min.x() || x > s.bounds.max.x() || y < s.bounds.min.y() ||
-        y > s.bounds.max.y()) {
-      std::fill(light_.begin() + column.begin, light_.begin() + column.end, 0.0);
-      continue;
+  // The cubes in falling order along the lattice direction d nearest to the target's, g^. A cube
+  // x = b + o lies at |T - x| >= |g| - o.g^ >= |g| - (o.d + slack) from the target, slack =
+  // d_search |g^ - d|; so once even that distance leaves every cube still to come dimmer than
+  // the kBrightest-th light found, the search ends.
+  const Vec3 g = target - bud;
+  const double reach = g.norm();
+  const std::size_t d = lattice_->nearest_direction(g);
+  const double slack =
+      reach > 0 ? radius_ * (g / reach - lattice_->direction(d)).norm() : 2 * radius_;
+  const auto& order = lattice_->order(d);
+  const auto& along = lattice_->along(d);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::uint32_t c = order[i];
+    if (brightest_count_ == kBrightest) {
+      const double nearest = reach - along[i] - slack;
+      const double dimmest = brightest_light_[kBrightest - 1];
+      if (nearest > 0 && reach2_ / (nearest * nearest) < dimmest * (1 - 1e-12)) break;
     }
-    double h = 0;  // terrain under the column, read when first needed
-    bool have_h = !ground;
-    for (std::uint32_t c = column.begin; c < column.end; ++c) {
-      const double z = bud.z() + offsets_[c].z();
-      double light = 0;
-      const bool low = z < terrain_floor;
-      if (!have_h && (relative || low)) {
-        h = ground->height(x, y);
-        have_h = true;
-      }
-      const double altitude = relative ? z - h : z;
-      const bool standable = z >= s.bounds.min.z() && z <= s.bounds.max.z() &&
-                             altitude >= s.altitude.min && altitude <= s.altitude.max &&
-                             !(low && z - h < s.uav.safe_radius);
-      if (standable) {
-        const Vec3 p(x, y, z);
-        bool inside = false;
-        for (std::size_t o : near_zones_) {
-          double l = 0;
-          if (s.zones[o].distance(p, l) && l <= model_->radius(o)) {
-            inside = true;
-            break;
-          }
-        }
-        if (!inside) {
-          light = reach2 / std::max((target - p).squaredNorm(), kMinSquaredDistance);
-          for (std::size_t o : shadow_zones_) {
-            if (model_->occludes(o, p, target)) {
-              light *= shadow_factor_;  // one shadow dims once, however many threats cast it
-              break;
-            }
-          }
-          for (std::size_t o : danger_zones_) {
-            double l = 0;
-            if (s.zones[o].distance(p, l) && l < s.zones[o].radii.danger) {
-              light *= shadow_factor_;  // inside a danger zone: dimmed once more
-              break;
-            }
-          }
-        }
-      }
-      light_[c] = light;
-      if (light > 0) {
-        total_ += light;
-        keep_brightest(c, light);
-      }
-    }
+    const double most = reach2_ / std::max((target - (bud + lattice_->offset(c))).squaredNorm(),
+                                           kMinSquaredDistance);  // bound(c), inlined: hot
+    // Dimmer than the kBrightest-th lit cube whatever its shadows: it cannot be among them (a
+    // tie could still displace by index, so it is lit).
+    if (brightest_count_ == kBrightest && most < brightest_light_[kBrightest - 1]) continue;
+    ++evaluations_;
+    const double light =
+        cube_light(c, most, brightest_count_ == kBrightest ? brightest_light_[kBrightest - 1] : 0);
+    if (light > 0) keep_brightest(c, light);
   }
-  evaluations_ += offsets_.size();
 }
 
-std::optional<std::size_t> LightField::draw(Rng& rng) const {
+void LightField::complete() {
+  if (complete_) return;
+  total_ = 0;
+  for (std::size_t c = 0; c < lattice_->size(); ++c) {
+    light_[c] = cube_light(c, bound(c), 0);
+    total_ += light_[c];
+  }
+  evaluations_ += lattice_->size();
+  complete_ = true;
+}
+
+std::optional<std::size_t> LightField::draw(Rng& rng) {
+  complete();
   if (!(total_ > 0)) return std::nullopt;
   const double u = rng.uniform() * total_;
   double sum = 0;

@@ -18,7 +18,9 @@
 #include <optional>
 #include <vector>
 
+#include "plant_growth/cube_lattice.hpp"
 #include "plant_growth/obstacle_model.hpp"
+#include "plant_growth/route_shade.hpp"
 #include "sprout/rng.hpp"
 #include "sprout/types.hpp"
 
@@ -30,26 +32,38 @@ class LightField {
   // growth is blocked.
   static constexpr std::size_t kBrightest = 6;
 
-  // Precomputes the cube offsets of eq. 13 once: centres (i+0.5, j+0.5, k+0.5) * bond for i, j, k
-  // in [-n, n-1], n = floor(d / bond + 0.5), kept when within d of the bud.
+  // The cubes are the lattice's (eq. 13), which must outlive the field.
   // danger_shadow: cubes inside a threat's danger zone (l < L, eq. 7) are dimmed by the shadow
   // factor as well, so that growth prefers to stay out of the zones that Z3 prices.
-  LightField(const ObstacleModel& model, double search_radius, double bond, double shadow_factor,
+  LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
              bool danger_shadow = false);
 
-  // Computes the light of every cube around `bud` (eqs. 14-15). No allocation.
+  // Lights the cubes around `bud` (eqs. 14-15) as far as the brightest need: a cube's light is
+  // at most its unshadowed light K_L |T - b|^2 / |T - x|^2, so a cube whose bound is below the
+  // kBrightest-th light found so far is skipped without its shadows or terrain being computed.
+  // The cubes are visited in a precomputed order that leads toward the target, so that the
+  // bright ones come first. The brightest are exactly those of the complete field. No
+  // allocation.
   void illuminate(const Vec3& bud);
+  // Route exploration: cubes that `shade` covers keep `factor` of their light (null: none). The
+  // shade must outlive the illuminations it is set for.
+  void set_route_shade(const RouteShade* shade, double factor) {
+    route_shade_ = shade;
+    route_shade_factor_ = factor;
+  }
+  // Lights every cube (light() and total() need it; draw() calls it). No allocation.
+  void complete();
 
-  std::size_t size() const { return offsets_.size(); }
-  Vec3 centre(std::size_t cube) const { return bud_ + offsets_[cube]; }
-  double light(std::size_t cube) const { return light_[cube]; }
-  // Sum of Lsum over the cubes (the denominator of eq. 16).
+  std::size_t size() const { return lattice_->size(); }
+  Vec3 centre(std::size_t cube) const { return bud_ + lattice_->offset(cube); }
+  double light(std::size_t cube) const { return light_[cube]; }  // after complete()
+  // Sum of Lsum over the cubes (the denominator of eq. 16), after complete().
   double total() const { return total_; }
   // The lit cubes, brightest first (ties: lower index first), at most kBrightest of them.
   std::size_t lit_count() const { return brightest_count_; }
   std::size_t brightest(std::size_t rank) const { return brightest_[rank]; }
   // A lit cube drawn with probability Lsum / sum Lsum (eq. 16); nullopt when every cube is dark.
-  std::optional<std::size_t> draw(Rng& rng) const;
+  std::optional<std::size_t> draw(Rng& rng);
   // The rank (0 = brightest) of one of the `pool` brightest cubes, drawn with probability
   // proportional to its light (eq. 16 over the brightest few); 0 when pool <= 1.
   std::size_t draw_among_brightest(std::size_t pool, Rng& rng) const;
@@ -64,24 +78,27 @@ class LightField {
   std::size_t evaluations() const { return evaluations_; }
 
  private:
-  // Cubes sharing (i, j) share the terrain height under them: offsets_ is ordered column by
-  // column, so the height is read once per column, and only when a cube is low enough to need it.
-  struct Column {
-    double dx, dy;
-    std::uint32_t begin, end;
-  };
+  double cube_light(std::size_t cube, double bound, double floor);
+  double ground_under(std::size_t cube, const Vec3& centre);
+  double bound(std::size_t cube) const;
   void keep_brightest(std::uint32_t cube, double light);
 
   const ObstacleModel* model_;
+  const CubeLattice* lattice_;
   double radius_;
   double shadow_factor_;
   double start_norm_;  // |T - S|^2, bud_light's normalisation
-  std::vector<Vec3> offsets_;
-  std::vector<Column> columns_;
 
   // The field of the last illuminated bud.
   Vec3 bud_ = Vec3::Zero();
+  double reach2_ = 0;         // |T - b|^2, eq. 14's numerator
+  double terrain_floor_ = 0;  // cubes at or above this cannot touch the terrain
   std::vector<double> light_;
+  // The terrain under each column, read once per bud: valid where column_stamp_ == stamp_.
+  std::vector<double> column_ground_;
+  std::vector<std::uint32_t> column_stamp_;
+  std::uint32_t stamp_ = 0;
+  bool complete_ = false;
   double total_ = 0;
   std::array<std::uint32_t, kBrightest> brightest_{};
   std::array<double, kBrightest> brightest_light_{};
@@ -90,6 +107,8 @@ class LightField {
   // Zones that may contain or shadow some cube of the current bud (a bounding test per bud).
   std::vector<std::size_t> near_zones_, shadow_zones_, danger_zones_;
   bool danger_shadow_ = false;
+  const RouteShade* route_shade_ = nullptr;
+  double route_shade_factor_ = 1;
 };
 
 }  // namespace sprout::plant_growth

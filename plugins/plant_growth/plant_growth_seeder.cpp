@@ -1,55 +1,96 @@
 #include "plant_growth_seeder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sprout/bspline.hpp"
+#include "sprout/constants.hpp"
 #include "sprout/seed_recorder.hpp"
 
 namespace sprout::plant_growth {
 
-PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies)
-    : growth_(growth), strategies_(strategies) {
+PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies,
+                                     double shade_width)
+    : growth_(growth), strategies_(strategies), shade_width_(shade_width) {
   growth_.threat_sphere = strategies_.threat_sphere;
   growth_.avoidance_cone = strategies_.avoidance_cone;
   growth_.danger_shadow = strategies_.danger_shadow;
 }
 
-// Each iteration is one complete growth run from the start (Fig. 7). Grown paths hug the obstacle
-// radius, so a smooth curve through them can cut into an obstacle the polyline avoided: the
-// smoothing then tightens (a B-spline with 2x, then 4x the control points, following the
-// polyline more closely) and, if even that is infeasible, the raw polyline at N waypoints is
-// scored. Every try is an exact evaluation and is counted.
+namespace {
+
+// Route exploration: a run in the shade that wanders for this many times as long as the longest
+// run in full light gives up; its buds are circling the shade, not finding a way past it.
+constexpr double kShadedCycles = 2;
+
+// The half-width of a shaded corridor when the option leaves it to the scenario: the smallest
+// danger radius L (eq. 19), the width of the narrowest zone that a route's corridor skirts.
+double derived_shade_width(const Scenario& s, double option) {
+  if (option > 0) return option;
+  double width = kInfinity;
+  for (const ThreatZone& zone : s.zones) width = std::min(width, zone.radii.danger);
+  return std::isfinite(width) ? width : 0.1 * (s.target - s.start).norm();
+}
+
+}  // namespace
+
+// A grown path hugs its obstacles, so a smooth curve through it can cut into an obstacle the
+// polyline avoided: the smoothing then tightens (a B-spline with 2x, then 4x the control points,
+// following the polyline more closely). Returns false when even that is infeasible. Every try is
+// an exact evaluation and is counted.
+bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw) const {
+  const std::size_t n = recorder.problem().scenario().evaluation.samples;
+  if (!strategies_.smoothing) return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
+  if (strategies_.bezier) return std::isfinite(recorder.offer_path(bezier_smooth(raw, n)));
+  const SplineSpec& spline = recorder.problem().spline;
+  double z = recorder.offer_controls(fit_control_points(raw, spline.control_points, spline.degree));
+  for (std::size_t m = 2 * spline.control_points;
+       !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
+    z = recorder.offer_controls(
+        fit_control_points(raw, m, spline.degree, std::max<std::size_t>(200, 2 * m)));
+  }
+  return std::isfinite(z);
+}
+
+// Each iteration is one complete growth run from the start (Fig. 7). With explore_routes, run r
+// grows in the shade of the pool's (r mod k)-th best route (none when r mod k is 0, or when the
+// pool holds fewer routes): one run in k is the paper's growth in full light, the others grow
+// beside the best route, the second best, and so on, and the pool keeps the best path of each.
 SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& request) const {
   const Scenario& s = problem.scenario();
-  const std::size_t n = s.evaluation.samples;
   SeedRecorder recorder(problem, request,
                         strategies_.multi_objective ? Ranking::cost : Ranking::length);
   Rng rng(request.seed);
-  while (recorder.may_continue()) {
-    const GrowthOutcome outcome = grow(s, growth_, rng);
-    if (outcome.path) {
-      const Waypoints& raw = *outcome.path;
-      if (!strategies_.smoothing) {
-        recorder.offer_path(resample_by_arc_length(raw, n));
-      } else {
-        double z = 0;
-        if (strategies_.bezier) {
-          z = recorder.offer_path(bezier_smooth(raw, n));
-        } else {
-          const SplineSpec& spline = problem.spline;
-          z = recorder.offer_controls(
-              fit_control_points(raw, spline.control_points, spline.degree));
-          for (std::size_t m = 2 * spline.control_points;
-               !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
-            const Waypoints tight =
-                fit_control_points(raw, m, spline.degree, std::max<std::size_t>(200, 2 * m));
-            z = recorder.offer_controls(tight);
-          }
-        }
-        if (!std::isfinite(z)) recorder.offer_path(resample_by_arc_length(raw, n));
-      }
+  const Grower grower(s, growth_);
+  std::optional<RouteShade> shade;
+  if (strategies_.explore_routes) shade.emplace(s, derived_shade_width(s, shade_width_));
+  const std::size_t turns = std::max<std::size_t>(1, request.candidates);
+  std::size_t longest_in_light = 0;
+  std::vector<Waypoints> unsmoothed;  // grown paths no smoothing made feasible (the first k)
+  for (std::size_t run = 0; recorder.may_continue(); ++run) {
+    const std::size_t turn = run % turns;
+    if (shade) {
+      shade->clear();
+      if (turn > 0 && turn <= recorder.pool().size()) shade->add(recorder.pool()[turn - 1].path);
+    }
+    const bool shaded = shade && !shade->empty();
+    const auto cycle_cap =
+        shaded ? static_cast<std::size_t>(kShadedCycles * static_cast<double>(longest_in_light))
+               : 0;
+    const GrowthOutcome outcome = grower.grow(rng, shaded ? &*shade : nullptr, cycle_cap);
+    if (!shaded && outcome.path) longest_in_light = std::max(longest_in_light, outcome.cycles);
+    if (outcome.path && !offer_grown(recorder, *outcome.path) && unsmoothed.size() < turns) {
+      unsmoothed.push_back(*outcome.path);
     }
     recorder.end_iteration();
+  }
+  // When no smoothed path was feasible in the whole seeding, the raw polylines are scored: they
+  // are clear of the growth's obstacles, but their splines need up to N control points, which
+  // refiners move slowly, so they are the last resort and not a candidate beside smooth ones.
+  if (recorder.pool().empty()) {
+    const std::size_t n = s.evaluation.samples;
+    for (const Waypoints& raw : unsmoothed) recorder.offer_path(resample_by_arc_length(raw, n));
   }
   return recorder.finish();
 }
@@ -80,6 +121,12 @@ std::vector<OptionSpec> growth_options() {
        static_cast<double>(d.max_buds), 1, 10000},
       {"choice_pool", "growth cube drawn among this many brightest cubes (1: the brightest)",
        OptionKind::integer, 6, 1, 6},
+      {"route_shade", "light kept in the corridor of a route already held (explore_routes)",
+       OptionKind::real, d.route_shade, 0, 1},
+      {"shade_width",
+       "half-width of a shaded route corridor, m (explore_routes; 0: the smallest danger "
+       "radius)",
+       OptionKind::real, 0, 0, 100000},
   };
 }
 
@@ -99,6 +146,9 @@ std::vector<OptionSpec> all_options(const Strategies& preset) {
       flag("bezier", "smooth by eq. 29's Bezier curve, not the B-spline", preset.bezier));
   options.push_back(flag("multi_objective", "rank paths by the exact Z, not by length (eq. 12)",
                          preset.multi_objective));
+  options.push_back(flag("explore_routes",
+                         "runs take turns in the shade of the best routes held (extension)",
+                         preset.explore_routes));
   return options;
 }
 
@@ -116,6 +166,7 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
   g.max_age = static_cast<int>(o.integer("max_age"));
   g.max_buds = static_cast<std::size_t>(o.integer("max_buds"));
   g.choice_pool = static_cast<std::size_t>(o.integer("choice_pool"));
+  g.route_shade = o.real("route_shade");
   Strategies st;
   st.threat_sphere = o.flag("threat_sphere");
   st.avoidance_cone = o.flag("avoidance_cone");
@@ -123,13 +174,14 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
   st.smoothing = o.flag("smoothing");
   st.bezier = o.flag("bezier");
   st.multi_objective = o.flag("multi_objective");
-  return std::make_unique<PlantGrowthSeeder>(g, st);
+  st.explore_routes = o.flag("explore_routes");
+  return std::make_unique<PlantGrowthSeeder>(g, st, o.real("shade_width"));
 }
 
 }  // namespace
 
 SeederInfo mspgpp_info() {
-  Strategies all{true, true, true, true, false, true};
+  Strategies all{true, true, true, true, false, true, true};
   return {"mspgpp",
           "multi-strategy plant growth (the paper's MSPGPP): threat spheres, avoidance cone, "
           "B-spline smoothing, paths ranked by Z",

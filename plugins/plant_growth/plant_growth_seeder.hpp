@@ -3,6 +3,7 @@
 // exact Z, the best distinct ones kept (paper Fig. 7). `pgpp` and `mspgpp` are two presets of it
 // that differ only in the four strategy switches.
 #include "growth.hpp"
+#include "sprout/seed_recorder.hpp"
 #include "sprout/seeder.hpp"
 #include "sprout/seeder_registry.hpp"
 
@@ -15,16 +16,23 @@ struct Strategies {
   bool smoothing = false;        // §III-D: a B-spline through the grown path
   bool bezier = false;           // smoothing by eq. 29 as printed (a Bezier curve) instead
   bool multi_objective = false;  // rank paths by the exact Z (eq. 12) rather than by length
+  // Runs take turns in the shade of the best routes held (route_shade.hpp; sprout's extension).
+  bool explore_routes = false;
 };
 
 class PlantGrowthSeeder final : public Seeder {
  public:
-  PlantGrowthSeeder(GrowthParams growth, Strategies strategies);
+  // shade_width: the half-width of a shaded corridor, m (with explore_routes; 0: the smallest
+  // danger radius of the scenario's threats).
+  PlantGrowthSeeder(GrowthParams growth, Strategies strategies, double shade_width = 0);
   SeedResult seed(const Problem& problem, const SeedRequest& request) const override;
 
  private:
+  bool offer_grown(SeedRecorder& recorder, const Waypoints& raw) const;
+
   GrowthParams growth_;
   Strategies strategies_;
+  double shade_width_;
 };
 
 // The registry entries "mspgpp" (all four strategies on) and "pgpp" (all off).
