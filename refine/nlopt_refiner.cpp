@@ -110,6 +110,7 @@ class NloptRefiner final : public Refiner {
     if (algorithm.constrained) {
       constraint_options_.margin = o.real("margin");
       constraint_options_.threat_activation = o.real("threat_activation");
+      constraint_options_.bound_activation = o.real("threat_activation");
       constraint_options_.maneuver_limits = o.flag("maneuver_limits");
       settings_.constraint_tol = o.real("constraint_tol");
     }

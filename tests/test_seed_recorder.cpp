@@ -22,27 +22,72 @@ Waypoints shifted_route(const Scenario& s, double dy) {
 
 }  // namespace
 
-TEST_CASE("seed recorder: keeps the k best distinct candidates, best first") {
+TEST_CASE("seed recorder: keeps the best candidate of each of the k best routes, best first") {
   const Problem problem = paper_problem();
   const Scenario& s = problem.scenario();
   SeedRecorder recorder(problem, SeedRequest{1, Budget{10, 0, 0}, 2});
   const double z0 = recorder.offer_path(shifted_route(s, 0));
   const double z_near = recorder.offer_path(shifted_route(s, 1.0));  // the same route, 1 m off
-  const double z_far = recorder.offer_path(shifted_route(s, 60.0));  // a different route
   REQUIRE(std::isfinite(z0));
   REQUIRE(std::isfinite(z_near));
-  REQUIRE(std::isfinite(z_far));
+  REQUIRE(recorder.pool().size() == 1);  // one route: the better of the two stands for it
+  const std::string north = recorder.pool().front().route;
+  // A path south of the threat wall: every threat on its other side.
+  Waypoints south = {s.start, {300, 120, 280}, {520, 180, 270}, {700, 300, 260},
+                     {820, 520, 255}, s.target};
+  const double z_south =
+      recorder.offer_path(BSplineBasis(south.size(), 3, s.evaluation.samples).evaluate(south));
+  REQUIRE(std::isfinite(z_south));
   recorder.end_iteration();
   const SeedResult r = recorder.finish();
   REQUIRE(r.candidates.size() == 2);
-  CHECK(r.evaluations == 3);
-  // The near twin was merged: the better of the two stands for their route.
   const double kept_twin = std::min(z0, z_near);
-  const double best = std::min(kept_twin, z_far), second = std::max(kept_twin, z_far);
+  const double best = std::min(kept_twin, z_south), second = std::max(kept_twin, z_south);
   CHECK(r.candidates[0].evaluation.total == best);
   CHECK(r.candidates[1].evaluation.total == second);
-  CHECK(mean_waypoint_distance(r.candidates[0].path, r.candidates[1].path) > 30);
+  CHECK(r.candidates[0].route != r.candidates[1].route);
+  CHECK((r.candidates[0].route == north || r.candidates[1].route == north));
   CHECK(r.history == std::vector<double>{best});
+}
+
+TEST_CASE("seed recorder: with room for one route, the better route holds it") {
+  const Problem problem = paper_problem();
+  const Scenario& s = problem.scenario();
+  SeedRecorder recorder(problem, SeedRequest{1, Budget{10, 0, 0}, 1});
+  Waypoints south = {s.start, {300, 120, 280}, {520, 180, 270}, {700, 300, 260},
+                     {820, 520, 255}, s.target};
+  const Waypoints south_path = BSplineBasis(south.size(), 3, s.evaluation.samples).evaluate(south);
+  const double z_south = recorder.offer_path(south_path);
+  const double z_north = recorder.offer_path(shifted_route(s, 0));
+  REQUIRE(std::isfinite(z_south));
+  REQUIRE(std::isfinite(z_north));
+  REQUIRE(z_north != z_south);
+  REQUIRE(recorder.pool().size() == 1);
+  const double better = std::min(z_north, z_south);
+  CHECK(recorder.pool().front().evaluation.total == better);
+  // Offered again, the worse route does not displace it.
+  recorder.offer_path(z_south > z_north ? south_path : shifted_route(s, 0));
+  REQUIRE(recorder.pool().size() == 1);
+  CHECK(recorder.pool().front().evaluation.total == better);
+}
+
+TEST_CASE("seed recorder: an offered path becomes a spline that reproduces it") {
+  const Problem problem = paper_problem();
+  const Scenario& s = problem.scenario();
+  SeedRecorder recorder(problem, SeedRequest{1, Budget{10, 0, 0}, 5});
+  // A polyline with corners: no 12-point spline is within 0.5 % of its Z.
+  Waypoints corners = resample_by_arc_length(
+      {s.start, {250, 420, 300}, {420, 560, 280}, {700, 700, 260}, s.target}, s.evaluation.samples);
+  const Evaluation original = problem.objective->evaluate(corners);
+  REQUIRE(original.feasible);
+  const double z = recorder.offer_path(corners);
+  REQUIRE(recorder.pool().size() == 1);
+  const Candidate& c = recorder.pool().front();
+  CHECK(c.control_points.size() >= problem.spline.control_points);
+  CHECK(std::fabs(z - original.total) <= SeedRecorder::kFitTolerance * original.total);
+  const Waypoints sampled =
+      BSplineBasis(c.control_points.size(), 3, s.evaluation.samples).evaluate(c.control_points);
+  for (std::size_t i = 0; i < sampled.size(); ++i) CHECK((sampled[i] - c.path[i]).norm() < 1e-9);
 }
 
 TEST_CASE("seed recorder: an infeasible path is kept only for the report") {

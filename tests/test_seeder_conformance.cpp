@@ -3,6 +3,7 @@
 // every pagmo:* seeder when sprout is built with pagmo2 (conformance_registry.hpp).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -10,7 +11,9 @@
 #include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
+#include "sprout/bspline.hpp"
 #include "sprout/input_error.hpp"
+#include "sprout/route.hpp"
 #include "sprout/seed_recorder.hpp"
 
 using namespace sprout;
@@ -59,19 +62,36 @@ TEST_CASE("seeder conformance: every built-in seeder") {
         CHECK(c.path.size() == s.evaluation.samples);
         CHECK(c.path.front() == s.start);
         CHECK((c.path.back() - s.target).norm() < 1e-9);
-        CHECK(c.control_points.size() == problem.spline.control_points);
+        CHECK(c.control_points.size() >= problem.spline.control_points);
         CHECK((c.control_points.front() - s.start).norm() < 1e-9);
         CHECK((c.control_points.back() - s.target).norm() < 1e-9);
         // The candidate's evaluation is the exact one of its path.
         CHECK(c.evaluation.total == doctest::Approx(problem.objective->evaluate(c.path).total));
       }
     }
-    SUBCASE("candidates are feasible, at most k, pairwise distinct") {
+    SUBCASE("every candidate's control points reproduce its path, which refiners start from") {
+      for (const auto& c : r.candidates) {
+        const Waypoints sampled =
+            BSplineBasis(c.control_points.size(), problem.spline.degree, s.evaluation.samples)
+                .evaluate(c.control_points);
+        double deviation = 0;
+        for (std::size_t i = 0; i < sampled.size(); ++i) {
+          deviation = std::max(deviation, (sampled[i] - c.path[i]).norm());
+        }
+        const Evaluation e = problem.objective->evaluate(sampled);
+        CAPTURE(c.control_points.size());
+        CHECK(deviation < 1e-9);
+        REQUIRE(e.feasible);
+        CHECK(std::fabs(e.total - c.evaluation.total) <= 1e-9 * c.evaluation.total);
+      }
+    }
+    SUBCASE("candidates are feasible, at most k, each on a route of its own") {
       CHECK(r.candidates.size() <= 5);
       for (std::size_t i = 0; i < r.candidates.size(); ++i) {
         CHECK(r.candidates[i].evaluation.feasible);
+        CHECK(r.candidates[i].route == route_of(s, r.candidates[i].path));
         for (std::size_t j = i + 1; j < r.candidates.size(); ++j) {
-          CHECK(mean_waypoint_distance(r.candidates[i].path, r.candidates[j].path) > 0);
+          CHECK(r.candidates[i].route != r.candidates[j].route);
         }
       }
     }

@@ -58,14 +58,32 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
       info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
     }
   }
+  // Rows whose starting value leaves more than bound_activation of slack are dropped, like the
+  // far threat pairs: a local refinement does not move a path that far.
+  const auto& near = options_.active_near;
+  const bool reduce = !near.empty() && std::isfinite(options_.bound_activation);
   if (s.terrain) {
     for (std::size_t j = 0; j < segments; ++j) {
+      if (reduce) {
+        const double low = std::min(near[j].z(), near[j + 1].z());
+        const double top =
+            s.terrain->max_height_in(std::min(near[j].x(), near[j + 1].x()),
+                                     std::max(near[j].x(), near[j + 1].x()),
+                                     std::min(near[j].y(), near[j + 1].y()),
+                                     std::max(near[j].y(), near[j + 1].y()));
+        if (low - top - s.uav.safe_radius > options_.bound_activation) continue;
+      }
       info_.push_back({ConstraintKind::terrain_clearance, j, 0, j, 2});
     }
   }
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    info_.push_back({ConstraintKind::altitude_min, i, 0, i, 1});
-    info_.push_back({ConstraintKind::altitude_max, i, 0, i, 1});
+    const double altitude = reduce ? s.altitude_of(near[i]) : 0;
+    if (!reduce || altitude - s.altitude.min <= options_.bound_activation) {
+      info_.push_back({ConstraintKind::altitude_min, i, 0, i, 1});
+    }
+    if (!reduce || s.altitude.max - altitude <= options_.bound_activation) {
+      info_.push_back({ConstraintKind::altitude_max, i, 0, i, 1});
+    }
   }
   if (options_.maneuver_limits) {
     for (std::size_t i = 1; i + 1 < n; ++i)

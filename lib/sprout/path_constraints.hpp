@@ -3,6 +3,7 @@
 // that take constraints (SLSQP, MMA, Ipopt). Their structure (which constraints exist and which
 // waypoints each one touches) is fixed at construction, as Ipopt's sparsity must be.
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "sprout/scenario.hpp"
@@ -30,6 +31,10 @@ struct ConstraintOptions {
   // threat_activation metres of the threat's hard radius (the refiners' reduced constraint set).
   Waypoints active_near;
   double threat_activation = 100.0;
+  // With active_near: keep only the terrain rows of the segments of that path that come within
+  // this of terrain + R_u, and the altitude rows of its waypoints within this of h_min / h_max
+  // (infinity: every row).
+  double bound_activation = std::numeric_limits<double>::infinity();
 };
 
 struct ConstraintInfo {

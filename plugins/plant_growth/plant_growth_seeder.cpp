@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "plant_growth/clearance_push.hpp"
 #include "sprout/bspline.hpp"
 #include "sprout/constants.hpp"
 #include "sprout/seed_recorder.hpp"
@@ -23,6 +24,8 @@ namespace {
 // Route exploration: a run in the shade that wanders for this many times as long as the longest
 // run in full light gives up; its buds are circling the shade, not finding a way past it.
 constexpr double kShadedCycles = 2;
+// Points of a grown path that a smoothing fit matches (fit_control_points' default).
+constexpr std::size_t kFitSamples = 200;
 
 // The half-width of a shaded corridor when the option leaves it to the scenario: the smallest
 // danger radius L (eq. 19), the width of the narrowest zone that a route's corridor skirts.
@@ -44,7 +47,16 @@ bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw
   if (!strategies_.smoothing) return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
   if (strategies_.bezier) return std::isfinite(recorder.offer_path(bezier_smooth(raw, n)));
   const SplineSpec& spline = recorder.problem().spline;
+  const Scenario& s = recorder.problem().scenario();
   double z = recorder.offer_controls(fit_control_points(raw, spline.control_points, spline.degree));
+  // First with the same control points, the grown path pushed clear of the threats and the
+  // terrain by R_u, then 2 R_u; then with more control points, following the path more closely.
+  const Waypoints dense = resample_by_arc_length(raw, kFitSamples);
+  for (double margin = s.uav.safe_radius; !std::isfinite(z) && margin <= 2 * s.uav.safe_radius;
+       margin *= 2) {
+    z = recorder.offer_controls(
+        fit_to_samples(push_clear(s, dense, margin), spline.control_points, spline.degree));
+  }
   for (std::size_t m = 2 * spline.control_points;
        !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
     z = recorder.offer_controls(
@@ -183,8 +195,9 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
 SeederInfo mspgpp_info() {
   Strategies all{true, true, true, true, false, true, true};
   return {"mspgpp",
-          "multi-strategy plant growth (the paper's MSPGPP): threat spheres, avoidance cone, "
-          "B-spline smoothing, paths ranked by Z",
+          "multi-strategy plant growth: the paper's MSPGPP (threat spheres, avoidance cone, "
+          "B-spline smoothing, paths ranked by Z) with sprout's danger shadow, choice pool and "
+          "route exploration",
           {"multi_candidate", "uses_terrain", "stochastic"},
           all_options(all),
           create_from};
@@ -192,7 +205,8 @@ SeederInfo mspgpp_info() {
 
 SeederInfo pgpp_info() {
   return {"pgpp",
-          "the original plant growth path planner (PGPP): raw growth, shortest path kept",
+          "the original plant growth path planner (PGPP): raw growth, shortest path kept "
+          "(with sprout's choice pool)",
           {"multi_candidate", "uses_terrain", "stochastic"},
           all_options(Strategies{}),
           create_from};

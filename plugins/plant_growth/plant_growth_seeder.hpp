@@ -1,7 +1,9 @@
 #pragma once
 // The plant-growth seeder: MaxIt growth runs (growth.hpp), each path smoothed and scored by the
-// exact Z, the best distinct ones kept (paper Fig. 7). `pgpp` and `mspgpp` are two presets of it
-// that differ only in the four strategy switches.
+// exact Z, the best of each route kept (paper Fig. 7). `pgpp` and `mspgpp` are two presets of it
+// that differ only in the strategy switches: the paper's four (threat sphere, avoidance cone,
+// smoothing, multi-objective ranking) and sprout's danger shadow and route exploration
+// (docs/algorithms.md says which is whose).
 #include "growth.hpp"
 #include "sprout/seed_recorder.hpp"
 #include "sprout/seeder.hpp"
@@ -35,7 +37,7 @@ class PlantGrowthSeeder final : public Seeder {
   double shade_width_;
 };
 
-// The registry entries "mspgpp" (all four strategies on) and "pgpp" (all off).
+// The registry entries "mspgpp" (every switch on but bezier) and "pgpp" (all off).
 SeederInfo mspgpp_info();
 SeederInfo pgpp_info();
 

@@ -36,12 +36,13 @@ void measure(const Scenario& scenario, const std::vector<Variant>& variants, int
   std::printf("\n### %s, %d seeds, %zu iterations\n\n", scenario.name.c_str(), seeds, iterations);
   std::printf(
       "| variant | median Z | best Z | worst Z | runs feasible | infeasible candidates scored "
-      "| median iterations to within 1 %% | median time, s |\n|---|---|---|---|---|---|---|---|\n");
+      "| median iterations to within 1 %% | median routes held | median time, s |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& v : variants) {
     OptionValues options = registry.default_options(v.seeder);
     for (const auto& a : v.settings) options.assign(a);
     const auto seeder = registry.create(v.seeder, options);
-    std::vector<double> z, to_best, seconds;
+    std::vector<double> z, to_best, seconds, routes;
     std::size_t feasible = 0, infeasible = 0, offers = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
       const SeedResult r = seeder->seed(
@@ -52,13 +53,14 @@ void measure(const Scenario& scenario, const std::vector<Variant>& variants, int
       if (!r.found()) continue;
       ++feasible;
       z.push_back(r.candidates.front().evaluation.total);
+      routes.push_back(static_cast<double>(r.candidates.size()));  // one per route
       to_best.push_back(static_cast<double>(r.iterations_to_within(0.01)));
     }
     const double best = z.empty() ? 0 : *std::min_element(z.begin(), z.end());
     const double worst = z.empty() ? 0 : *std::max_element(z.begin(), z.end());
-    std::printf("| %s | %.1f | %.1f | %.1f | %zu/%d | %zu of %zu | %.0f | %.3f |\n",
+    std::printf("| %s | %.1f | %.1f | %.1f | %zu/%d | %zu of %zu | %.0f | %.0f | %.3f |\n",
                 v.label.c_str(), median(z), best, worst, feasible, seeds, infeasible, offers,
-                median(to_best), median(seconds));
+                median(to_best), median(routes), median(seconds));
   }
 }
 
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
       {"pgpp + smoothing", "pgpp", {"smoothing=on"}},
       {"pgpp + danger_shadow", "pgpp", {"danger_shadow=on"}},
       {"pgpp + multi_objective", "pgpp", {"multi_objective=on"}},
+      {"pgpp + explore_routes", "pgpp", {"explore_routes=on"}},
       {"pgpp + cone + smoothing (Fig. 5-6)", "pgpp", {"avoidance_cone=on", "smoothing=on"}},
       {"mspgpp, Bezier smoothing (eq. 29)", "mspgpp", {"bezier=on"}},
       {"mspgpp - threat_sphere", "mspgpp", {"threat_sphere=off"}},
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
       {"mspgpp - danger_shadow", "mspgpp", {"danger_shadow=off"}},
       {"mspgpp - smoothing", "mspgpp", {"smoothing=off"}},
       {"mspgpp - multi_objective", "mspgpp", {"multi_objective=off"}},
+      {"mspgpp - explore_routes", "mspgpp", {"explore_routes=off"}},
       {"mspgpp, choice_pool 1 (always the brightest cube)", "mspgpp", {"choice_pool=1"}},
   };
   measure(resolve_scenario("paper"), variants, seeds, iterations);
