@@ -10,10 +10,13 @@ target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 find_package(PkgConfig REQUIRED)
 # GLOBAL: the fuzzers' own copy of the core (tests/fuzz/) links it too.
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)
+# Threads: refinement runs candidates on a pool of std::threads (refiner.cpp).
+find_package(Threads REQUIRED)
 # ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp).
 target_link_libraries(sprout_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:sprout_warnings>)
+  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB Threads::Threads ${CMAKE_DL_LIBS}
+          $<BUILD_INTERFACE:sprout_warnings>)
 
 # kVersion is what a plugin is checked against; it must be the project's version.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/version.hpp SPROUT_VERSION_LINE REGEX "kVersion")

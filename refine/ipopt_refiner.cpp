@@ -1,7 +1,5 @@
 #include "ipopt_refiner.hpp"
 
-#include <chrono>
-#include <exception>
 #include <optional>
 #include <string>
 
@@ -12,12 +10,6 @@
 
 namespace sprout::ipopt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Ipopt returns its last iterate, which may be infeasible (stopped early) or worse than a
 // feasible point it passed through. Of the two, the feasible one with the lower exact Z; if
@@ -85,32 +77,6 @@ Candidate IpoptRefiner::refine_one(const Problem& problem, const Candidate& seed
   Candidate kept = accept_refinement(problem, seed, better_point(flat, outcome), report);
   if (!outcome.message.empty()) report.message = outcome.message + "; " + report.message;
   return kept;
-}
-
-RefineResult IpoptRefiner::refine(const Problem& problem, const std::vector<Candidate>& candidates,
-                                  const RefineBudget& budget) const {
-  const Clock::time_point started = Clock::now();
-  RefineResult result;
-  for (const Candidate& seed : candidates) {
-    const Clock::time_point t = Clock::now();
-    RefineReport report;
-    Candidate kept;
-    try {
-      kept = refine_one(problem, seed, budget, report);
-    } catch (const std::exception& e) {
-      // E.g. a user's cost term whose exact value() throws on the refined path.
-      report = RefineReport{};
-      report.status = "failure";
-      report.message = std::string("refinement failed: ") + e.what() + "; seed kept";
-      kept = accept_refinement(problem, seed, std::nullopt, report);
-    }
-    report.seconds = seconds_since(t);
-    result.candidates.push_back(std::move(kept));
-    result.reports.push_back(std::move(report));
-  }
-  rank_candidates(result.candidates);
-  result.seconds = seconds_since(started);
-  return result;
 }
 
 namespace {

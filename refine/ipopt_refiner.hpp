@@ -26,12 +26,14 @@ class IpoptRefiner final : public Refiner {
   explicit IpoptRefiner(IpoptRefinerOptions options = {});
   // budget.iterations is Ipopt's max_iter (0: 3000); evaluations counts eval_f calls; both and
   // seconds apply per candidate.
-  RefineResult refine(const Problem& problem, const std::vector<Candidate>& candidates,
-                      const RefineBudget& budget) const override;
+  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
+                       RefineReport& report) const override;
+  // Every solve takes one process-wide lock (ipopt_solve.hpp: MUMPS is not reentrant), so
+  // threads would mostly wait for one another, and plan_path's share of --time-limit per
+  // candidate, larger with more threads, would overrun it: refine() runs them one by one.
+  bool thread_safe() const override { return false; }
 
  private:
-  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
-                       RefineReport& report) const;
   IpoptRefinerOptions options_;
 };
 

@@ -1,7 +1,6 @@
 #include "nlopt_refiner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -15,8 +14,6 @@
 
 namespace sprout {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Algorithm {
   const char* name;  // NLopt's, without "NLOPT_"
@@ -117,24 +114,10 @@ class NloptRefiner final : public Refiner {
     if (!algorithm.gradient) settings_.initial_step = o.real("initial_step");
   }
 
-  RefineResult refine(const Problem& problem, const std::vector<Candidate>& candidates,
-                      const RefineBudget& budget) const override {
-    const auto started = Clock::now();
-    RefineResult result;
-    for (const Candidate& seed : candidates) {
-      RefineReport report;
-      result.candidates.push_back(refine_one(problem, seed, budget, report));
-      result.reports.push_back(std::move(report));
-    }
-    rank_candidates(result.candidates);
-    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    return result;
-  }
-
- private:
+  // Everything it touches is its own (the NLopt object, the flat objective, the constraints),
+  // so candidates may be refined on several threads at once.
   Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
-                       RefineReport& report) const {
-    const auto started = Clock::now();
+                       RefineReport& report) const override {
     std::optional<Waypoints> refined;
     std::string note;
     try {
@@ -179,10 +162,10 @@ class NloptRefiner final : public Refiner {
       note.clear();
     }
     if (!note.empty()) report.message += " (" + note + ")";
-    report.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     return kept;
   }
 
+ private:
   // The better by exact Z of NLopt's final point and the best feasible point it visited: SLSQP
   // may end on a worse or an infeasible point, a penalty method just inside a threat.
   static std::optional<Waypoints> pick(const FlatObjective& flat,

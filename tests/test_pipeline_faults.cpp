@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -40,12 +41,31 @@ class FailingTerm final : public CostTerm {
   mutable std::atomic<long> left_;
 };
 
+// A refiner of the user's own that throws for the candidates of one cost (every one when
+// `refused` is NaN) and leaves the others to SLSQP: what it throws is one of `Fault`.
 class ThrowingRefiner final : public Refiner {
  public:
-  RefineResult refine(const Problem&, const std::vector<Candidate>&,
-                      const RefineBudget&) const override {
-    throw std::runtime_error("injected refiner fault");
+  enum class Fault { runtime_error, input_error, not_std };
+  explicit ThrowingRefiner(Fault fault = Fault::runtime_error,
+                           double refused = std::numeric_limits<double>::quiet_NaN())
+      : fault_(fault),
+        refused_(refused),
+        slsqp_(builtin_refiner_registry().create(
+            "nlopt:LD_SLSQP", builtin_refiner_registry().default_options("nlopt:LD_SLSQP"))) {}
+  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
+                       RefineReport& report) const override {
+    if (std::isnan(refused_) || seed.evaluation.total == refused_) {
+      if (fault_ == Fault::input_error) throw InputError("--set", "injected bad option");
+      if (fault_ == Fault::not_std) throw 42;
+      throw std::runtime_error("injected refiner fault");
+    }
+    return slsqp_->refine_one(problem, seed, budget, report);
   }
+
+ private:
+  Fault fault_;
+  double refused_;
+  std::unique_ptr<Refiner> slsqp_;
 };
 
 class ThrowingSeeder final : public Seeder {
@@ -137,17 +157,66 @@ TEST_CASE("faults: a term that is NaN from the start gives no feasible path, and
   CHECK(e.fault == "cost term 'failing' returned NaN");
 }
 
-TEST_CASE("faults: a refiner that throws leaves the seeds standing") {
+TEST_CASE("faults: a refiner that throws leaves the seeds standing, on any thread") {
   const Problem problem = problem_with(nullptr);
   const SeederRegistry seeders = test::conformance_registry();
   const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
   const ThrowingRefiner refiner;
-  PlanResult r;
-  REQUIRE_NOTHROW(r = plan_path(problem, *seeder, &refiner, small_request()));
-  REQUIRE(r.found());
-  CHECK(r.refine_stage.status == "failed");
-  CHECK(doctest::String(r.refine_stage.message.c_str()) == doctest::Contains("injected"));
-  CHECK(r.candidates.front().evaluation.total == r.seeding.candidates.front().evaluation.total);
+  for (std::size_t threads : {1, 2}) {
+    CAPTURE(threads);
+    PlanRequest request = small_request();
+    request.threads = threads;
+    PlanResult r;
+    REQUIRE_NOTHROW(r = plan_path(problem, *seeder, &refiner, request));
+    REQUIRE(r.found());
+    CHECK(r.refine_stage.status == "ok");
+    REQUIRE(r.refinement.has_value());
+    REQUIRE(r.refinement->reports.size() == r.seeding.candidates.size());
+    for (const auto& report : r.refinement->reports) {
+      CHECK_FALSE(report.accepted);
+      CHECK(report.status == "failure");
+      CHECK(doctest::String(report.message.c_str()) == doctest::Contains("injected"));
+    }
+    CHECK(r.candidates.front().evaluation.total == r.seeding.candidates.front().evaluation.total);
+  }
+}
+
+TEST_CASE("faults: one candidate's refiner fault on a worker thread spares the others") {
+  const Problem problem = problem_with(nullptr);
+  const SeederRegistry seeders = test::conformance_registry();
+  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
+  // The seeds plan_path() refines for small_request().
+  const auto seeds = seeder->seed(problem, small_request().seeding).candidates;
+  REQUIRE(seeds.size() >= 2);
+  const auto slsqp = builtin_refiner_registry().create(
+      "nlopt:LD_SLSQP", builtin_refiner_registry().default_options("nlopt:LD_SLSQP"));
+  const RefineBudget budget{300, 0, 0};
+  const RefineResult healthy = slsqp->refine(problem, seeds, budget, 2);
+  // The second candidate is refused, while another thread refines the others.
+  const ThrowingRefiner refiner(ThrowingRefiner::Fault::runtime_error, seeds[1].evaluation.total);
+  RefineResult r;
+  REQUIRE_NOTHROW(r = refiner.refine(problem, seeds, budget, 2));
+  REQUIRE(r.reports.size() == seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    CAPTURE(i);
+    if (i == 1) {
+      CHECK(r.reports[i].status == "failure");
+      CHECK(r.reports[i].message == "refinement failed: injected refiner fault; seed kept");
+      CHECK(r.reports[i].after == seeds[i].evaluation.total);
+    } else {
+      CHECK(r.reports[i].message == healthy.reports[i].message);
+      CHECK(r.reports[i].after == healthy.reports[i].after);
+    }
+  }
+  // A bad request still reaches the caller, after the threads have ended, and so does an
+  // exception not derived from std::exception (rather than std::terminate).
+  const ThrowingRefiner bad(ThrowingRefiner::Fault::input_error, seeds[1].evaluation.total);
+  CHECK_THROWS_AS(bad.refine(problem, seeds, budget, 2), InputError);
+  PlanRequest request = small_request();
+  request.threads = 2;
+  CHECK_THROWS_AS(plan_path(problem, *seeder, &bad, request), InputError);
+  const ThrowingRefiner odd(ThrowingRefiner::Fault::not_std, seeds[1].evaluation.total);
+  CHECK_THROWS_AS(odd.refine(problem, seeds, budget, 2), int);
 }
 
 TEST_CASE("faults: a seeder that throws, and one that finds nothing, end with a reason") {

@@ -44,6 +44,9 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   if (!(request.seed_time_share > 0 && request.seed_time_share <= 1)) {
     throw InputError("seed_time_share", "must be in (0, 1]");
   }
+  if (request.threads > kMaxRefineThreads) {
+    throw InputError("--threads", "must be between 0 (one per core) and 256");
+  }
   const auto started = std::chrono::steady_clock::now();
   PlanResult out;
 
@@ -77,12 +80,17 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
       out.refine_stage.status = "skipped";
       out.refine_stage.message = "no time left for refinement within --time-limit";
     } else {
+      const std::size_t n = out.candidates.size();
+      const std::size_t threads = refine_threads(*refiner, request.threads, n);
       if (request.time_limit > 0) {
-        budget.seconds = tighter(budget.seconds, left / static_cast<double>(out.candidates.size()));
+        // Each thread takes the next candidate as it finishes one, so the refine stage lasts at
+        // most ceil(n / threads) candidates' budgets end to end (left / n with one thread).
+        const std::size_t rounds = (n + threads - 1) / threads;
+        budget.seconds = tighter(budget.seconds, left / static_cast<double>(rounds));
       }
       const auto refine_started = std::chrono::steady_clock::now();
       try {
-        out.refinement = refiner->refine(problem, out.candidates, budget);
+        out.refinement = refiner->refine(problem, out.candidates, budget, threads);
         if (!out.refinement->candidates.empty()) out.candidates = out.refinement->candidates;
       } catch (const InputError&) {
         throw;

@@ -17,6 +17,9 @@ struct PlanRequest {
   // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
   double time_limit = 0;
   double seed_time_share = 0.5;
+  // Candidates refined at once (0: one per core; at most 256). The result does not depend on it
+  // (Refiner::refine).
+  std::size_t threads = 0;
 };
 
 // How one stage ended: "ok", "skipped" (for example no time left) or "failed" (it threw; the
