@@ -28,6 +28,7 @@ struct BenchOptions {
   std::vector<std::string> settings;
   std::string out;
   std::string refine = "none";
+  std::size_t threads = 0;
   std::vector<std::string> plugins;
 };
 
@@ -72,6 +73,9 @@ int run(const BenchOptions& o) {
   if (o.iterations < 1 || o.iterations > 10000000) {
     throw InputError("--iterations", "must be between 1 and 10000000");
   }
+  if (o.threads > kMaxRefineThreads) {
+    throw InputError("--threads", "must be between 0 (one per core) and 256");
+  }
   const SeederRegistry registry = seeder_registry(o.plugins);
   BenchConfig config;
   config.objective = [&o](std::shared_ptr<const Scenario> s) {
@@ -97,6 +101,7 @@ int run(const BenchOptions& o) {
     config.refiner =
         refiners.create(config.refiner_name, refiners.default_options(config.refiner_name));
   }
+  config.refine_threads = o.threads;
   config.runs = o.runs;
   config.budget = Budget{o.iterations, o.evaluations, 0};
   config.first_seed = o.seed;
@@ -158,6 +163,11 @@ Command add_bench_command(CLI::App& app) {
   command
       ->add_option("--refine", o->refine,
                    "Also refine every run with this refiner (nlopt, ipopt, ...; default none)")
+      ->capture_default_str();
+  command
+      ->add_option("--threads", o->threads,
+                   "With --refine: candidates refined at once (0: one per core); the result is "
+                   "the same")
       ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
   add_plugin_option(*command, o->plugins);

@@ -34,6 +34,7 @@ struct PlanOptions {
   std::string refine = "nlopt";
   double refine_time_limit = 0;
   std::size_t refine_evaluations = 2000;
+  std::size_t threads = 0;
   ScenarioOverrides overrides;
   std::string out, svg;
   PathExportOptions exports;
@@ -70,6 +71,9 @@ void check_ranges(const PlanOptions& o) {
   }
   if (!(o.refine_time_limit >= 0) || o.refine_time_limit > 1e6) {
     throw InputError("--refine-time-limit", "must be between 0 (none) and 1e6 seconds");
+  }
+  if (o.threads > kMaxRefineThreads) {
+    throw InputError("--threads", "must be between 0 (one per core) and 256");
   }
 }
 
@@ -159,6 +163,7 @@ int run_plan(const PlanOptions& o) {
   request.seeding = {o.seed, {o.iterations, o.evaluations, 0}, o.candidates};
   request.refine_budget = {o.refine_evaluations, 0, o.refine_time_limit};
   request.time_limit = o.time_limit;
+  request.threads = o.threads;
   const PlanResult result = plan_path(problem, *seeder, refine.get(), request);
 
   PlanLabels labels{scenario->name, o.seeder,          refining ? refiner : "none",
@@ -227,6 +232,10 @@ Command add_plan_command(CLI::App& app) {
   command
       ->add_option("--refine-evaluations", o->refine_evaluations,
                    "Evaluations per refined candidate")
+      ->capture_default_str();
+  command
+      ->add_option("--threads", o->threads,
+                   "Candidates refined at once (0: one per core); the result is the same")
       ->capture_default_str();
   add_scenario_overrides(*command, o->overrides);
   command->add_option("--out", o->out, "Write the result JSON to this file (default stdout)");

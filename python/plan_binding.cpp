@@ -23,6 +23,7 @@ struct PlanArguments {
   double time_limit;
   std::size_t refine_evaluations;
   double refine_time_limit;
+  std::size_t threads;
 };
 
 // The command line's ranges, named by the keyword argument.
@@ -40,6 +41,9 @@ void check(const PlanArguments& a) {
   }
   if (!(a.time_limit >= 0)) throw InputError("time_limit", "must be >= 0 (0: none)");
   if (!(a.refine_time_limit >= 0)) throw InputError("refine_time_limit", "must be >= 0 (0: none)");
+  if (a.threads > kMaxRefineThreads) {
+    throw InputError("threads", "must be between 0 (one per core) and 256");
+  }
 }
 
 // {name: value} into a component's named options; a bool is on/off, a number its text.
@@ -100,6 +104,7 @@ py::object plan(const py::object& problem, const PlanArguments& a,
   request.seeding = {a.seed, {a.iterations, a.evaluations, 0}, a.candidates};
   request.refine_budget = {a.refine_evaluations, 0, a.refine_time_limit};
   request.time_limit = a.time_limit;
+  request.threads = a.threads;
   PlanResult result;
   {
     // Planning takes seconds and touches no Python object: other Python threads may run.
@@ -130,10 +135,11 @@ void bind_plan(py::module_& m) {
          std::uint64_t seed, std::size_t iterations, std::size_t evaluations,
          std::size_t candidates, std::size_t control_points, int degree, double time_limit,
          std::size_t refine_evaluations, double refine_time_limit,
-         const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options) {
+         const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options,
+         std::size_t threads) {
         return plan(problem,
                     {seeder, refiner, seed, iterations, evaluations, candidates, control_points,
-                     degree, time_limit, refine_evaluations, refine_time_limit},
+                     degree, time_limit, refine_evaluations, refine_time_limit, threads},
                     options, refine_options);
       },
       py::arg("problem"), py::arg("seeder") = "mspgpp", py::arg("refiner") = "nlopt",
@@ -141,9 +147,10 @@ void bind_plan(py::module_& m) {
       py::arg("candidates") = 5, py::arg("control_points") = 12, py::arg("degree") = 3,
       py::arg("time_limit") = 0.0, py::arg("refine_evaluations") = 2000,
       py::arg("refine_time_limit") = 0.0, py::arg("options") = py::none(),
-      py::arg("refine_options") = py::none(),
+      py::arg("refine_options") = py::none(), py::arg("threads") = 0,
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
-      "Scenario or an Objective (for your own weights); returns the result JSON as a dict");
+      "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
+      "threads: candidates refined at once (0: one per core); the result is the same for any");
   m.def(
       "seeders", [] { return seeder_registry().names(); },
       "The seeder names plan() takes (the built-in ones, then those of loaded plugins)");

@@ -1,5 +1,6 @@
 // The same scenario, seed and options give byte-identical result JSON, timings aside (they are
-// all in one "timing_ms" object): for every seeder, and every refiner after MSPGPP.
+// all in one "timing_ms" object): for every seeder, every refiner after MSPGPP, and whatever
+// the number of threads refining the candidates.
 #include <doctest/doctest.h>
 
 #include "builtin_refiners.hpp"
@@ -13,7 +14,8 @@ using namespace sprout;
 
 namespace {
 
-std::string result_without_timing(const std::string& seeder_name, const std::string& refiner) {
+std::string result_without_timing(const std::string& seeder_name, const std::string& refiner,
+                                  std::size_t threads = 1) {
   const SeederRegistry seeders = test::conformance_registry();
   const RefinerRegistry refiners = builtin_refiner_registry();
   Problem problem{std::make_shared<const Objective>(test::paper()), SplineSpec{}};
@@ -23,6 +25,7 @@ std::string result_without_timing(const std::string& seeder_name, const std::str
   PlanRequest request;
   request.seeding = {7, {15, 0, 0}, 3};
   request.refine_budget = {200, 0, 0};
+  request.threads = threads;
   const PlanResult r = plan_path(problem, *seeder, refine.get(), request);
   nlohmann::json j = plan_result_to_json(r, {"paper", seeder_name, refiner, 7});
   REQUIRE(j.contains("timing_ms"));
@@ -46,6 +49,16 @@ TEST_CASE("determinism: every refiner gives the same result JSON twice") {
   }
 }
 
+TEST_CASE("determinism: refining on 1 and on 2 threads gives the same result JSON") {
+  for (const char* name : {"nlopt:LD_SLSQP", "ipopt"}) {
+    CAPTURE(name);
+    const std::string one = result_without_timing("mspgpp", name, 1);
+    CHECK(one == result_without_timing("mspgpp", name, 2));
+    // Something was refined, or the comparison would prove little.
+    CHECK(one.find("\"accepted\":true") != std::string::npos);
+  }
+}
+
 TEST_CASE("determinism: two runs of sprout plan write the same file but for timing_ms") {
   test::TempDir dir;
   std::string texts[2];
@@ -58,6 +71,22 @@ TEST_CASE("determinism: two runs of sprout plan write the same file but for timi
     auto j = test::parse_json(test::read_text(file));
     j.erase("timing_ms");
     texts[i] = j.dump();
+  }
+  CHECK(texts[0] == texts[1]);
+}
+
+TEST_CASE("determinism: sprout plan --threads 1 and --threads 2 write the same file") {
+  test::TempDir dir;
+  std::string texts[2];
+  for (int threads : {1, 2}) {
+    const auto file = dir.file("t" + std::to_string(threads) + ".json");
+    const auto r = test::run_sprout(dir, "plan --iterations 20 --seed 3 -q --threads " +
+                                             std::to_string(threads) + " --out " +
+                                             test::quoted(file.string()));
+    REQUIRE(r.code == 0);
+    auto j = test::parse_json(test::read_text(file));
+    j.erase("timing_ms");
+    texts[threads - 1] = j.dump();
   }
   CHECK(texts[0] == texts[1]);
 }

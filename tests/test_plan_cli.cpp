@@ -107,6 +107,7 @@ TEST_CASE("plan cli: bad options exit 2 naming the option, with no output file")
   check_bad_input(run_sprout(dir, "plan --set step" + out), {"--set", "name=value"});
   check_bad_input(run_sprout(dir, "plan --iterations 0" + out), {"--iterations"});
   check_bad_input(run_sprout(dir, "plan --candidates 0" + out), {"--candidates"});
+  check_bad_input(run_sprout(dir, "plan --threads 257" + out), {"--threads", "256"});
   check_bad_input(run_sprout(dir, "plan --control-points 3 --degree 3" + out),
                   {"--control-points"});
   check_bad_input(run_sprout(dir, "plan --refine nlopt:LD_FOO" + out), {"--refine"});

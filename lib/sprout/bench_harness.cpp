@@ -96,8 +96,8 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
           BenchRun refined = run;
           refined.seeder = config.seeders[k] + " + " + config.refiner_name;
           if (s.found()) {
-            const RefineResult rr =
-                config.refiner->refine(problem, s.candidates, config.refine_budget);
+            const RefineResult rr = config.refiner->refine(
+                problem, s.candidates, config.refine_budget, config.refine_threads);
             refined.best = rr.candidates.front().evaluation;
             refined.best_path = rr.candidates.front().path;
             refined.refine_seconds = rr.seconds;

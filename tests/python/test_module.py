@@ -178,6 +178,16 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(mine["refiner"], "nlopt:LD_SLSQP")
         self.assertLessEqual(mine["stages"][1]["cost"], mine["stages"][0]["cost"])
 
+    def test_plan_threads_change_nothing_but_the_time(self):
+        scenario = sprout.load_scenario("paper")
+        results = [sprout.plan(scenario, seed=4, iterations=20, candidates=3, threads=t)
+                   for t in (1, 2)]
+        for result in results:
+            del result["timing_ms"]
+        self.assertEqual(results[0], results[1])
+        with self.assertRaisesRegex(ValueError, "threads.*256"):
+            sprout.plan(scenario, threads=257)
+
     def test_plan_with_own_weights_and_options(self):
         objective = sprout.Objective(sprout.load_scenario("paper"), weights={"threat": 2})
         r = sprout.plan(objective, seeder="pso", refiner="none", seed=3, iterations=15,
