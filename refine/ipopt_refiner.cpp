@@ -50,6 +50,7 @@ Candidate IpoptRefiner::refine_one(const Problem& problem, const Candidate& seed
   ConstraintOptions c;
   c.margin = options_.margin;
   c.threat_activation = options_.threat_activation;
+  c.bound_activation = options_.threat_activation;
   c.maneuver_limits = options_.maneuver_limits;
   // The threat pairs near the seed's own path: far pairs cannot become active in a local
   // refinement, and dropping them keeps the problem small.
@@ -88,7 +89,8 @@ std::vector<OptionSpec> ipopt_options() {
       {"margin", "extra clearance from threats and terrain in the constraints, m", OptionKind::real,
        d.margin, 0, 1000},
       {"threat_activation",
-       "constrain only the (threat, segment) pairs within this distance of the seed's path, m",
+       "constrain only the threat pairs, terrain and altitude rows within this of their limit "
+       "along the seed's path, m",
        OptionKind::real, d.threat_activation, 0, 1e6},
       {"maneuver_limits", "also constrain yaw and pitch to the UAV's limits", OptionKind::boolean,
        d.maneuver_limits ? 1.0 : 0.0, 0, 1},

@@ -65,8 +65,8 @@ std::vector<OptionSpec> options_for(const Algorithm& a) {
     o.push_back({"margin", "extra clearance the constraints demand from threats and terrain, m",
                  OptionKind::real, 0.5, 0, 100});
     o.push_back({"threat_activation",
-                 "constrain only the (threat, segment) pairs of the starting spline within this "
-                 "of the hard radius, m",
+                 "constrain only the threat pairs, terrain and altitude rows of the starting "
+                 "spline within this of their limit, m",
                  OptionKind::real, 60, 0, 1e5});
     o.push_back({"maneuver_limits", "also constrain yaw and pitch to the UAV's limits",
                  OptionKind::boolean, 0, 0, 1});

@@ -3,6 +3,8 @@
 // feasible path found so far, and never escapes as an exception.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -133,8 +135,12 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
         CHECK(r.seed_stage.status == "ok");
         REQUIRE(r.seeding.found());  // every built-in seeder finds one on paper in 20 iterations
         REQUIRE(r.found());
-        CHECK(r.candidates.front().evaluation.total ==
-              r.seeding.candidates.front().evaluation.total);
+        // The seeds stand, best by Z first (PGPP's own order is by length).
+        double best_seed = r.seeding.candidates.front().evaluation.total;
+        for (const auto& c : r.seeding.candidates) {
+          best_seed = std::min(best_seed, c.evaluation.total);
+        }
+        CHECK(r.candidates.front().evaluation.total == best_seed);
         REQUIRE(r.refinement.has_value());
         for (const auto& report : r.refinement->reports) {
           CHECK_FALSE(report.accepted);

@@ -12,6 +12,7 @@
 #include "rrt/rrt_tree.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/bspline.hpp"
+#include "sprout/seed_recorder.hpp"
 #include "sprout/feasibility.hpp"
 
 using namespace sprout;
@@ -127,10 +128,14 @@ TEST_CASE("rrt: one iteration is one tree build, its raw path resampled and not 
   Rng tree_rng = rng.split();
   const RrtTree tree = build_tree(*s, ObstacleModel(*s, true), RrtParams{}, tree_rng);
   REQUIRE(tree.path);
-  CHECK(r.evaluations == 1);
+  // One evaluation of the raw path, then one per spline fitted to it.
+  CHECK(r.evaluations >= 2);
   const Waypoints expected = resample_by_arc_length(*tree.path, s->evaluation.samples);
   if (r.found()) {
-    CHECK(r.candidates.front().path == expected);
+    // Carried as the spline that reproduces it: within 0.5 % of the raw path's Z.
+    const double z = problem.objective->evaluate(expected).total;
+    CHECK(std::fabs(r.candidates.front().evaluation.total - z) <=
+          SeedRecorder::kFitTolerance * z);
   } else {
     REQUIRE(r.best_infeasible.size() == 1);
     CHECK(r.best_infeasible.front().path == expected);

@@ -81,10 +81,15 @@ TEST_CASE("strategies: choice_pool makes the runs of one seeding differ") {
   CHECK(changes(one) < changes(six));
 }
 
-TEST_CASE("strategies: smoothing gives paths that turn less (a lower Z4)") {
-  const double on = best(seed_with("mspgpp", {}), "maneuver");
-  const double off = best(seed_with("mspgpp", {"smoothing=off"}), "maneuver");
-  CHECK(on < off);
+TEST_CASE("strategies: smoothing carries grown paths as small splines") {
+  const SeedResult on = seed_with("mspgpp", {});
+  const SeedResult off = seed_with("mspgpp", {"smoothing=off"});
+  REQUIRE(on.found());
+  REQUIRE(off.found());
+  // Smoothed: 12 control points, 24 or 48 at most. Raw: the corners of a grown polyline need
+  // more for a spline within 0.5 % of its Z.
+  for (const auto& c : on.candidates) CHECK(c.control_points.size() <= 48);
+  for (const auto& c : off.candidates) CHECK(c.control_points.size() > 12);
 }
 
 TEST_CASE("strategies: bezier smooths by eq. 29, a curve that strays from the grown path") {

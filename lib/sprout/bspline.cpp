@@ -109,6 +109,14 @@ BSplineBasis::BSplineBasis(std::size_t control_points, int degree, std::size_t s
     first_[i] = span - p;
     nonzero_basis(knots, p, span, u, &w_[i * row_width], left.data(), right.data());
   }
+  // Clamping, exactly: the recurrence can leave an end weight at 1 - 1e-16, and a path must start
+  // and end on its pinned control points to the bit.
+  std::fill(w_.begin(), w_.begin() + static_cast<std::ptrdiff_t>(row_width), 0.0);
+  w_[0] = 1.0;
+  first_[0] = 0;
+  std::fill(w_.end() - static_cast<std::ptrdiff_t>(row_width), w_.end(), 0.0);
+  w_.back() = 1.0;
+  first_[n_ - 1] = m_ - row_width;
 }
 
 Waypoints BSplineBasis::evaluate(const Waypoints& control) const {

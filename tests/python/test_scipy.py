@@ -10,17 +10,18 @@ import sprout
 
 
 class Seeded:
-    """The paper scenario, its flat objective over 12 control points, and MSPGPP's best seed."""
+    """The paper scenario, MSPGPP's best seed, and the flat objective over the seed's spline."""
 
     def __init__(self, seed):
         self.scenario = sprout.load_scenario("paper")
-        self.f = sprout.FlatObjective(sprout.Objective(self.scenario), control_points=12)
         result = sprout.plan(self.scenario, seeder="mspgpp", refiner="none", seed=seed,
                              iterations=100)
         assert result["feasible"], result["message"]
         self.z_seed = result["cost"]["total"]  # the exact Z of the seed's path
-        # MSPGPP fits the spline to the polyline it grew: x0 is close to the seed, not equal.
-        self.x0 = self.f.to_vector(np.array(result["control_points"]))
+        # The seed carries its own spline (12 control points or more): x0 is the seed's path.
+        controls = np.array(result["control_points"])
+        self.f = sprout.FlatObjective(sprout.Objective(self.scenario), control_points=len(controls))
+        self.x0 = self.f.to_vector(controls)
         self.bounds = Bounds(*self.f.bounds())
 
 
