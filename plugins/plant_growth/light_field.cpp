@@ -46,9 +46,13 @@ void LightField::keep_brightest(std::uint32_t cube, double light) {
   brightest_light_[i] = light;
 }
 
+// The light of a cube before threats, terrain and danger zones: the unshadowed light, times the
+// route shade where it falls.
 double LightField::bound(std::size_t cube) const {
   const Vec3 centre = bud_ + lattice_->offset(cube);
-  return reach2_ / std::max((model_->scenario().target - centre).squaredNorm(), kMinSquaredDistance);
+  const double light =
+      reach2_ / std::max((model_->scenario().target - centre).squaredNorm(), kMinSquaredDistance);
+  return route_shade_ && route_shade_->covers(centre) ? light * route_shade_factor_ : light;
 }
 
 double LightField::ground_under(std::size_t cube, const Vec3& centre) {
@@ -83,7 +87,6 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
       break;
     }
   }
-  if (route_shade_ && route_shade_->covers(p)) light *= route_shade_factor_;
   if (light < floor) return 0;
   for (std::size_t o : shadow_zones_) {
     if (model_->occludes(o, p, s.target)) {
@@ -155,8 +158,12 @@ void LightField::illuminate(const Vec3& bud) {
       const double dimmest = brightest_light_[kBrightest - 1];
       if (nearest > 0 && reach2_ / (nearest * nearest) < dimmest * (1 - 1e-12)) break;
     }
-    const double most = reach2_ / std::max((target - (bud + lattice_->offset(c))).squaredNorm(),
-                                           kMinSquaredDistance);  // bound(c), inlined: hot
+    const Vec3 centre = bud + lattice_->offset(c);
+    double most = reach2_ / std::max((target - centre).squaredNorm(),
+                                     kMinSquaredDistance);  // bound(c), inlined (hot)
+    // The route shade is one grid look-up: it goes into the bound, so that shaded cubes are
+    // skipped as cheaply as dim ones.
+    if (route_shade_ && route_shade_->covers(centre)) most *= route_shade_factor_;
     // Dimmer than the kBrightest-th lit cube whatever its shadows: it cannot be among them (a
     // tie could still displace by index, so it is lit).
     if (brightest_count_ == kBrightest && most < brightest_light_[kBrightest - 1]) continue;

@@ -29,15 +29,6 @@ RouteShade::RouteShade(const Scenario& scenario, double width)
   shaded_.assign(static_cast<std::size_t>(nx_ * ny_ * nz_), 0);
 }
 
-std::int64_t RouteShade::cell_of(const Vec3& p) const {
-  const Vec3 q = (p - origin_) / cell_;
-  const auto x = static_cast<std::int64_t>(std::floor(q.x()));
-  const auto y = static_cast<std::int64_t>(std::floor(q.y()));
-  const auto z = static_cast<std::int64_t>(std::floor(q.z()));
-  if (x < 0 || y < 0 || z < 0 || x >= nx_ || y >= ny_ || z >= nz_) return -1;
-  return (z * ny_ + y) * nx_ + x;
-}
-
 void RouteShade::clear() {
   for (std::size_t i : marked_) shaded_[i] = 0;
   marked_.clear();

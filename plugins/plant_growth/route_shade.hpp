@@ -25,12 +25,16 @@ class RouteShade {
   bool empty() const { return marked_.empty(); }
   // Whether p lies in a shaded cell.
   bool covers(const Vec3& p) const {
-    const auto i = cell_of(p);
-    return i >= 0 && shaded_[static_cast<std::size_t>(i)] != 0;
+    // Truncation is floor for the non-negative; anything below the box's corner is outside.
+    const Vec3 q = (p - origin_) / cell_;
+    if (!(q.x() >= 0 && q.y() >= 0 && q.z() >= 0)) return false;
+    const auto x = static_cast<std::int64_t>(q.x()), y = static_cast<std::int64_t>(q.y()),
+               z = static_cast<std::int64_t>(q.z());
+    if (x >= nx_ || y >= ny_ || z >= nz_) return false;
+    return shaded_[static_cast<std::size_t>((z * ny_ + y) * nx_ + x)] != 0;
   }
 
  private:
-  std::int64_t cell_of(const Vec3& p) const;
   void mark_around(const Vec3& p);
 
   Vec3 origin_, start_, target_;
