@@ -74,8 +74,10 @@ TEST_CASE("plan cli: the result evaluates to the same cost with `sprout eval`") 
 
 TEST_CASE("plan cli: the same seed gives the same path, options are set by name") {
   TempDir dir;
-  Run a = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");
-  Run b = run_sprout(dir, "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off");
+  // Unsmoothed paths are splines of up to N control points, slow to refine: the seeds alone.
+  const std::string args = "plan --iterations 10 --seed 5 --set step=25 --set smoothing=off";
+  Run a = run_sprout(dir, args + " --refine none");
+  Run b = run_sprout(dir, args + " --refine none");
   check_clean(a);
   REQUIRE(a.code == 0);
   const json ja = parse_json(a.out), jb = parse_json(b.out);

@@ -39,9 +39,11 @@ double derived_shade_width(const Scenario& s, double option) {
 }  // namespace
 
 // A grown path hugs its obstacles, so a smooth curve through it can cut into an obstacle the
-// polyline avoided: the smoothing then tightens (a B-spline with 2x, then 4x the control points,
-// following the polyline more closely). Returns false when even that is infeasible. Every try is
-// an exact evaluation and is counted.
+// polyline avoided. The smoothing then fits the same control points to the grown path pushed
+// clear of the threats and the terrain by R_u, 2 R_u and 4 R_u: more control points would follow
+// the corners more closely, but a refiner's time grows steeply with them (SLSQP: 57 ms for a
+// 12-point candidate on `paper`, 7.6 s for a 48-point one). Returns false when every try is
+// infeasible. Every try is an exact evaluation and is counted.
 bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw) const {
   const std::size_t n = recorder.problem().scenario().evaluation.samples;
   if (!strategies_.smoothing) return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
@@ -49,20 +51,30 @@ bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw
   const SplineSpec& spline = recorder.problem().spline;
   const Scenario& s = recorder.problem().scenario();
   double z = recorder.offer_controls(fit_control_points(raw, spline.control_points, spline.degree));
-  // First with the same control points, the grown path pushed clear of the threats and the
-  // terrain by R_u, then 2 R_u; then with more control points, following the path more closely.
   const Waypoints dense = resample_by_arc_length(raw, kFitSamples);
-  for (double margin = s.uav.safe_radius; !std::isfinite(z) && margin <= 2 * s.uav.safe_radius;
+  for (double margin = s.uav.safe_radius; !std::isfinite(z) && margin <= 4 * s.uav.safe_radius;
        margin *= 2) {
     z = recorder.offer_controls(
         fit_to_samples(push_clear(s, dense, margin), spline.control_points, spline.degree));
   }
-  for (std::size_t m = 2 * spline.control_points;
-       !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
-    z = recorder.offer_controls(
-        fit_control_points(raw, m, spline.degree, std::max<std::size_t>(200, 2 * m)));
-  }
   return std::isfinite(z);
+}
+
+// The last resort, when no smoothed path of the whole seeding was feasible: 2x and 4x the control
+// points, which follow the grown path more closely, and then the raw polyline itself (its spline
+// needs up to N control points).
+void PlantGrowthSeeder::offer_last_resort(SeedRecorder& recorder, const Waypoints& raw) const {
+  const SplineSpec& spline = recorder.problem().spline;
+  double z = kInfinity;
+  for (std::size_t m = 2 * spline.control_points;
+       strategies_.smoothing && !strategies_.bezier && !std::isfinite(z) &&
+       m <= 4 * spline.control_points;
+       m *= 2) {
+    z = recorder.offer_controls(
+        fit_control_points(raw, m, spline.degree, std::max<std::size_t>(kFitSamples, 2 * m)));
+  }
+  const std::size_t n = recorder.problem().scenario().evaluation.samples;
+  if (!std::isfinite(z)) recorder.offer_path(resample_by_arc_length(raw, n));
 }
 
 // Each iteration is one complete growth run from the start (Fig. 7). With explore_routes, run r
@@ -97,12 +109,8 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
     }
     recorder.end_iteration();
   }
-  // When no smoothed path was feasible in the whole seeding, the raw polylines are scored: they
-  // are clear of the growth's obstacles, but their splines need up to N control points, which
-  // refiners move slowly, so they are the last resort and not a candidate beside smooth ones.
   if (recorder.pool().empty()) {
-    const std::size_t n = s.evaluation.samples;
-    for (const Waypoints& raw : unsmoothed) recorder.offer_path(resample_by_arc_length(raw, n));
+    for (const Waypoints& raw : unsmoothed) offer_last_resort(recorder, raw);
   }
   return recorder.finish();
 }

@@ -31,6 +31,7 @@ class PlantGrowthSeeder final : public Seeder {
 
  private:
   bool offer_grown(SeedRecorder& recorder, const Waypoints& raw) const;
+  void offer_last_resort(SeedRecorder& recorder, const Waypoints& raw) const;
 
   GrowthParams growth_;
   Strategies strategies_;
