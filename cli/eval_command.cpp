@@ -8,10 +8,10 @@
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "sprout/evaluation_json.hpp"
-#include "sprout/route.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/path_io.hpp"
 #include "sprout/plan_figure.hpp"
+#include "sprout/route.hpp"
 
 namespace sprout::cli {
 namespace {

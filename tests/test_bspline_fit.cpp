@@ -20,8 +20,8 @@ TEST_CASE("fit_to_samples: with one control point per sample the spline interpol
 }
 
 TEST_CASE("fit_to_samples: a sampled spline's own samples give its control points back") {
-  const Waypoints control = {{0, 0, 0}, {10, 40, 5}, {30, -20, 10}, {60, 35, 0}, {80, 0, 20},
-                             {100, 10, 10}};
+  const Waypoints control = {{0, 0, 0},   {10, 40, 5}, {30, -20, 10},
+                             {60, 35, 0}, {80, 0, 20}, {100, 10, 10}};
   const Waypoints samples = BSplineBasis(control.size(), 3, 100).evaluate(control);
   const Waypoints fitted = fit_to_samples(samples, control.size(), 3);
   for (std::size_t i = 0; i < control.size(); ++i) CHECK((fitted[i] - control[i]).norm() < 1e-8);

@@ -59,8 +59,8 @@ TEST_CASE("docs: every sprout command in the user docs runs as written") {
   TempDir dir;
   const bool have_dem = !shared_dem().empty();
   std::size_t ran = 0;
-  for (const char* doc :
-       {"docs/cli.md", "README.md", "docs/missions.md", "docs/scenario-format.md"}) {
+  for (const char* doc : {"docs/cli.md", "README.md", "docs/missions.md", "docs/scenario-format.md",
+                          "docs/routes.md"}) {
     const auto path = std::filesystem::path(SPROUT_SOURCE_DIR) / doc;
     REQUIRE(std::filesystem::exists(path));
     for (const auto& e : sh_examples(path)) {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numeric>
 #include <numbers>
+#include <numeric>
 
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/growth.hpp"

@@ -23,7 +23,7 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
   CHECK(j.at("seed") == 3);
   REQUIRE(j.at("path").size() == 100);
   CHECK(j.at("path").front() == json::array({100.0, 100.0, 300.0}));
-  CHECK(j.at("control_points").size() >= 12);  // the candidate's own spline: 12 or more
+  CHECK(j.at("control_points").size() >= 12);           // the candidate's own spline: 12 or more
   CHECK(j.at("route").get<std::string>().size() == 4);  // one symbol per threat of Table 1
   CHECK(j.at("seed_route").is_string());
   CHECK(j.at("history").size() == 30);

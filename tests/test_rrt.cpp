@@ -12,8 +12,8 @@
 #include "rrt/rrt_tree.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/bspline.hpp"
-#include "sprout/seed_recorder.hpp"
 #include "sprout/feasibility.hpp"
+#include "sprout/seed_recorder.hpp"
 
 using namespace sprout;
 using namespace sprout::rrt;
@@ -134,8 +134,7 @@ TEST_CASE("rrt: one iteration is one tree build, its raw path resampled and not 
   if (r.found()) {
     // Carried as the spline that reproduces it: within 0.5 % of the raw path's Z.
     const double z = problem.objective->evaluate(expected).total;
-    CHECK(std::fabs(r.candidates.front().evaluation.total - z) <=
-          SeedRecorder::kFitTolerance * z);
+    CHECK(std::fabs(r.candidates.front().evaluation.total - z) <= SeedRecorder::kFitTolerance * z);
   } else {
     REQUIRE(r.best_infeasible.size() == 1);
     CHECK(r.best_infeasible.front().path == expected);

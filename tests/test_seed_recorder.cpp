@@ -33,8 +33,8 @@ TEST_CASE("seed recorder: keeps the best candidate of each of the k best routes,
   REQUIRE(recorder.pool().size() == 1);  // one route: the better of the two stands for it
   const std::string north = recorder.pool().front().route;
   // A path south of the threat wall: every threat on its other side.
-  Waypoints south = {s.start, {300, 120, 280}, {520, 180, 270}, {700, 300, 260},
-                     {820, 520, 255}, s.target};
+  Waypoints south = {s.start,         {300, 120, 280}, {520, 180, 270},
+                     {700, 300, 260}, {820, 520, 255}, s.target};
   const double z_south =
       recorder.offer_path(BSplineBasis(south.size(), 3, s.evaluation.samples).evaluate(south));
   REQUIRE(std::isfinite(z_south));
@@ -54,8 +54,8 @@ TEST_CASE("seed recorder: with room for one route, the better route holds it") {
   const Problem problem = paper_problem();
   const Scenario& s = problem.scenario();
   SeedRecorder recorder(problem, SeedRequest{1, Budget{10, 0, 0}, 1});
-  Waypoints south = {s.start, {300, 120, 280}, {520, 180, 270}, {700, 300, 260},
-                     {820, 520, 255}, s.target};
+  Waypoints south = {s.start,         {300, 120, 280}, {520, 180, 270},
+                     {700, 300, 260}, {820, 520, 255}, s.target};
   const Waypoints south_path = BSplineBasis(south.size(), 3, s.evaluation.samples).evaluate(south);
   const double z_south = recorder.offer_path(south_path);
   const double z_north = recorder.offer_path(shifted_route(s, 0));

@@ -49,7 +49,8 @@ TEST_CASE("strategies: explore_routes reaches more routes, the north one among t
 TEST_CASE("strategies: danger_shadow keeps growth out of the danger zones (a lower Z3)") {
   // Without route exploration, which finds the route clear of the zones on its own.
   const double on = best(seed_with("mspgpp", {"explore_routes=off"}), "threat");
-  const double off = best(seed_with("mspgpp", {"explore_routes=off", "danger_shadow=off"}), "threat");
+  const double off =
+      best(seed_with("mspgpp", {"explore_routes=off", "danger_shadow=off"}), "threat");
   CHECK(on < 0.5 * off);
 }
 

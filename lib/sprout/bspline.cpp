@@ -255,7 +255,8 @@ Waypoints fit_to_samples(const Waypoints& samples, std::size_t control_points, i
     }
   }
   const Eigen::LLT<Eigen::MatrixXd> cholesky(normal);
-  require(cholesky.info() == Eigen::Success, "fit_to_samples: the samples do not determine the spline");
+  require(cholesky.info() == Eigen::Success,
+          "fit_to_samples: the samples do not determine the spline");
   const Eigen::MatrixXd solution = cholesky.solve(rhs);
   for (Eigen::Index j = 0; j < n; ++j) {
     control[static_cast<std::size_t>(j) + 1] = solution.row(j).transpose();

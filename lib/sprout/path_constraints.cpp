@@ -66,11 +66,9 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
     for (std::size_t j = 0; j < segments; ++j) {
       if (reduce) {
         const double low = std::min(near[j].z(), near[j + 1].z());
-        const double top =
-            s.terrain->max_height_in(std::min(near[j].x(), near[j + 1].x()),
-                                     std::max(near[j].x(), near[j + 1].x()),
-                                     std::min(near[j].y(), near[j + 1].y()),
-                                     std::max(near[j].y(), near[j + 1].y()));
+        const double top = s.terrain->max_height_in(
+            std::min(near[j].x(), near[j + 1].x()), std::max(near[j].x(), near[j + 1].x()),
+            std::min(near[j].y(), near[j + 1].y()), std::max(near[j].y(), near[j + 1].y()));
         if (low - top - s.uav.safe_radius > options_.bound_activation) continue;
       }
       info_.push_back({ConstraintKind::terrain_clearance, j, 0, j, 2});

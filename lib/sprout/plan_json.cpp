@@ -78,7 +78,8 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
     timing["refine_candidates"] = refine_times;
   }
   out["stages"] = stages;
-  out["seed_route"] = result.seeding.found() ? json(result.seeding.candidates.front().route) : json(nullptr);
+  out["seed_route"] =
+      result.seeding.found() ? json(result.seeding.candidates.front().route) : json(nullptr);
   out["seed_path"] = result.seeding.found() ? points_to_json(result.seeding.candidates.front().path)
                                             : json(nullptr);
   out["timing_ms"] = timing;

@@ -11,10 +11,14 @@ namespace {
 // line beyond its ends. Any real winding is a multiple of 2*pi away from it or a clear angle.
 constexpr double kNoSide = 1e-6;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // The signed angle from a to b, both seen from the threat's centre.
-double turn(const Vec2& a, const Vec2& b) { return std::atan2(cross(a, b), a.dot(b)); }
+double turn(const Vec2& a, const Vec2& b) {
+  return std::atan2(cross(a, b), a.dot(b));
+}
 
 char side(double winding) {
   if (std::fabs(winding) < kNoSide) return '-';

@@ -110,12 +110,12 @@ double SeedRecorder::offer_path(const Waypoints& path) {
     offer(std::move(c));
     return original.total;
   }
-  for (std::size_t m = std::clamp(problem_.spline.control_points, least, n);; m = std::min(2 * m, n)) {
+  for (std::size_t m = std::clamp(problem_.spline.control_points, least, n);;
+       m = std::min(2 * m, n)) {
     Candidate c = spline_candidate(fit_to_samples(path, m, degree));
-    const bool faithful =
-        !original.feasible ||
-        (c.evaluation.feasible && std::fabs(c.evaluation.total - original.total) <=
-                                      kFitTolerance * std::fabs(original.total));
+    const bool faithful = !original.feasible || (c.evaluation.feasible &&
+                                                 std::fabs(c.evaluation.total - original.total) <=
+                                                     kFitTolerance * std::fabs(original.total));
     if (faithful || m == n) {
       const double z = c.evaluation.total;
       offer(std::move(c));

@@ -64,10 +64,10 @@ pagmo::population MspgppAlgorithm::evolve(pagmo::population pop) const {
   for (const Candidate& c : r.candidates) {
     // pagmo's decision vectors have one size: a candidate carried by more control points enters
     // as the spline of the problem's count that fits its path best.
-    xs.push_back(inside_bounds(udp, c.control_points.size() == spline.control_points
-                                        ? c.control_points
-                                        : fit_to_samples(c.path, spline.control_points,
-                                                         spline.degree)));
+    xs.push_back(
+        inside_bounds(udp, c.control_points.size() == spline.control_points
+                               ? c.control_points
+                               : fit_to_samples(c.path, spline.control_points, spline.degree)));
     fs.push_back(pop.get_problem().fitness(xs.back()));
   }
   last_entered_ = merge_into(pop, xs, fs);

@@ -34,8 +34,9 @@ struct GrowthParams {
   // Strategies (the switches that turn PGPP into MSPGPP).
   bool threat_sphere = false;   // obstacles are their hard radius R_hard (eq. 18) instead of R_o
   bool avoidance_cone = false;  // eqs. 19-28: turn growth out of the nearest threat's cone
-  // Cubes inside a danger zone (l < L) are dimmed by shadow_factor too (MSPGPP's threat level
-  // made visible to the growth; an extension, see docs/algorithms.md).
+  // Cubes inside a danger zone (l < L) are dimmed too, by shadow_factor^depth, depth rising from 0
+  // at the zone's edge to 1 at R_hard (MSPGPP's threat level made visible to the growth; an
+  // extension, see docs/algorithms.md).
   bool danger_shadow = false;
   // The growth cube is drawn among this many brightest cubes (eq. 16 restricted to them); 1
   // always takes the brightest. At most LightField::kBrightest (6).

@@ -15,8 +15,8 @@ constexpr double kMinSquaredDistance = 1e-12;
 
 }  // namespace
 
-LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
-                       double shadow_factor, bool danger_shadow)
+LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
+                       bool danger_shadow)
     : model_(&model),
       lattice_(&lattice),
       radius_(lattice.search_radius()),
@@ -82,8 +82,14 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   double light = bound;
   for (std::size_t o : danger_zones_) {
     double l = 0;
-    if (s.zones[o].distance(p, l) && l < s.zones[o].radii.danger) {
-      light *= shadow_factor_;  // inside a danger zone: dimmed
+    const ThreatRadii& r = s.zones[o].radii;
+    if (s.zones[o].distance(p, l) && l < r.danger) {
+      // Graded by depth, from 1 at the zone's edge to shadow_factor at the hard radius: a step
+      // at the edge would make every cube behind a bud outshine those ahead inside the zone, and
+      // buds facing a wall of zones would turn back at its edge until they died.
+      const double depth =
+          r.danger > r.hard ? std::min(1.0, (r.danger - l) / (r.danger - r.hard)) : 1.0;
+      light *= std::pow(shadow_factor_, depth);
       break;
     }
   }

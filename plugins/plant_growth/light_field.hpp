@@ -33,8 +33,9 @@ class LightField {
   static constexpr std::size_t kBrightest = 6;
 
   // The cubes are the lattice's (eq. 13), which must outlive the field.
-  // danger_shadow: cubes inside a threat's danger zone (l < L, eq. 7) are dimmed by the shadow
-  // factor as well, so that growth prefers to stay out of the zones that Z3 prices.
+  // danger_shadow: cubes inside a threat's danger zone (l < L, eq. 7) are dimmed as well, by
+  // shadow_factor^depth with depth = (L - l) / (L - R_hard) (at most 1), so that growth prefers to
+  // stay out of the zones that Z3 prices and still passes through them where it must.
   LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
              bool danger_shadow = false);
 

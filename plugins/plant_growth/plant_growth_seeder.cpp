@@ -11,8 +11,7 @@
 
 namespace sprout::plant_growth {
 
-PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies,
-                                     double shade_width)
+PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies, double shade_width)
     : growth_(growth), strategies_(strategies), shade_width_(shade_width) {
   growth_.threat_sphere = strategies_.threat_sphere;
   growth_.avoidance_cone = strategies_.avoidance_cone;
@@ -46,7 +45,8 @@ double derived_shade_width(const Scenario& s, double option) {
 // infeasible. Every try is an exact evaluation and is counted.
 bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw) const {
   const std::size_t n = recorder.problem().scenario().evaluation.samples;
-  if (!strategies_.smoothing) return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
+  if (!strategies_.smoothing)
+    return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
   if (strategies_.bezier) return std::isfinite(recorder.offer_path(bezier_smooth(raw, n)));
   const SplineSpec& spline = recorder.problem().spline;
   const Scenario& s = recorder.problem().scenario();

@@ -44,13 +44,13 @@ void RouteShade::mark_around(const Vec3& p) {
   const double keep_clear = width_;
   for (std::int64_t z = std::max<std::int64_t>(0, cz - reach); z <= std::min(nz_ - 1, cz + reach);
        ++z) {
-    for (std::int64_t y = std::max<std::int64_t>(0, cy - reach);
-         y <= std::min(ny_ - 1, cy + reach); ++y) {
+    for (std::int64_t y = std::max<std::int64_t>(0, cy - reach); y <= std::min(ny_ - 1, cy + reach);
+         ++y) {
       for (std::int64_t x = std::max<std::int64_t>(0, cx - reach);
            x <= std::min(nx_ - 1, cx + reach); ++x) {
-        const Vec3 centre = origin_ + cell_ * Vec3(static_cast<double>(x) + 0.5,
-                                                   static_cast<double>(y) + 0.5,
-                                                   static_cast<double>(z) + 0.5);
+        const Vec3 centre =
+            origin_ + cell_ * Vec3(static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5,
+                                   static_cast<double>(z) + 0.5);
         if ((centre - p).norm() > width_) continue;
         if ((centre - start_).norm() < keep_clear || (centre - target_).norm() < keep_clear) {
           continue;
@@ -71,7 +71,8 @@ void RouteShade::add(const Waypoints& path) {
     const double length = (path[j + 1] - path[j]).norm();
     const auto steps = static_cast<std::size_t>(std::ceil(length / (cell_ / 2)));
     for (std::size_t k = 0; k < std::max<std::size_t>(1, steps); ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(1, steps));
+      const double t =
+          static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(1, steps));
       mark_around(path[j] + t * (path[j + 1] - path[j]));
     }
   }
