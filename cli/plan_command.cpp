@@ -94,12 +94,14 @@ void print_summary(const PlanOptions& o, const Scenario& s, const PlanResult& r,
                     r.seeding.candidates.front().evaluation.total, best.iteration,
                     r.seeding.iterations);
     }
+    // The route names every threat: on a long list the result JSON holds it.
+    const std::string route = best.route.size() <= 16 ? best.route : "in the result JSON";
     std::snprintf(line, sizeof line,
                   "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
-                  "threat %.2f, maneuver %.3f); %s; %zu candidate(s); %.3f s\n",
+                  "threat %.2f, maneuver %.3f); route %s; %s; %zu candidate(s); %.3f s\n",
                   method.c_str(), s.name.c_str(), static_cast<unsigned long long>(o.seed), e.total,
                   e.term("length"), e.term("altitude"), e.term("threat"), e.term("maneuver"),
-                  origin, r.candidates.size(), r.seconds);
+                  route.c_str(), origin, r.candidates.size(), r.seconds);
   } else {
     std::snprintf(line, sizeof line, "%s on '%s' (seed %llu): %s; %.3f s\n", method.c_str(),
                   s.name.c_str(), static_cast<unsigned long long>(o.seed),
