@@ -95,7 +95,9 @@ void print_summary(const PlanOptions& o, const Scenario& s, const PlanResult& r,
                     r.seeding.iterations);
     }
     // The route names every threat: on a long list the result JSON holds it.
-    const std::string route = best.route.size() <= 16 ? best.route : "in the result JSON";
+    const std::string route = best.route.empty()        ? "(no threats)"
+                              : best.route.size() <= 16 ? best.route
+                                                        : "in the result JSON";
     std::snprintf(line, sizeof line,
                   "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
                   "threat %.2f, maneuver %.3f); route %s; %s; %zu candidate(s); %.3f s\n",
