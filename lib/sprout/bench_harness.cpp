@@ -86,6 +86,8 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
         if (s.found()) {
           run.best = s.candidates.front().evaluation;
           run.best_path = s.candidates.front().path;
+          run.route = s.candidates.front().route;
+          run.routes = s.candidates.size();  // the pool holds one candidate per route
         }
         run.history = s.history;
         run.iterations = s.iterations;
@@ -100,6 +102,7 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
                 problem, s.candidates, config.refine_budget, config.refine_threads);
             refined.best = rr.candidates.front().evaluation;
             refined.best_path = rr.candidates.front().path;
+            refined.route = rr.candidates.front().route;
             refined.refine_seconds = rr.seconds;
             refined.seconds += rr.seconds;
             for (const auto& rep : rr.reports) refined.evaluations += rep.evaluations;

@@ -35,8 +35,10 @@ struct BenchRun {
   std::string scenario, seeder;
   std::uint64_t seed = 0;
   bool feasible = false;
-  Evaluation best;      // of the best candidate (default when none)
-  Waypoints best_path;  // empty when none
+  Evaluation best;         // of the best candidate (default when none)
+  Waypoints best_path;     // empty when none
+  std::string route;       // the best path's (route.hpp); empty when none
+  std::size_t routes = 0;  // how many routes the candidates held
   std::vector<double> history;
   std::size_t iterations = 0, evaluations = 0, iterations_to_1pct = 0;
   double seconds = 0;         // seeding, plus refinement for a refined row

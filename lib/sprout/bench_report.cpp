@@ -56,7 +56,7 @@ std::string bench_markdown(const BenchResult& r) {
 std::string bench_csv(const BenchResult& r) {
   std::ostringstream out;
   out << "scenario,seeder,seed,feasible,total,length,altitude,threat,maneuver,iterations,"
-         "evaluations,iterations_to_1pct,seconds\n";
+         "evaluations,iterations_to_1pct,seconds,route,routes\n";
   for (const auto& run : r.runs) {
     out << run.scenario << "," << run.seeder << "," << run.seed << ","
         << (run.feasible ? "true" : "false");
@@ -69,7 +69,7 @@ std::string bench_csv(const BenchResult& r) {
       out << ",,,,,";
     }
     out << "," << run.iterations << "," << run.evaluations << "," << run.iterations_to_1pct << ","
-        << fixed(run.seconds, 6) << "\n";
+        << fixed(run.seconds, 6) << "," << run.route << "," << run.routes << "\n";
   }
   return out.str();
 }
@@ -92,6 +92,8 @@ nlohmann::json bench_json(const BenchResult& r) {
     if (run.feasible) {
       j["evaluation"] = evaluation_to_json(run.best);
       j["path"] = points_to_json(run.best_path);
+      j["route"] = run.route;
+      j["routes"] = run.routes;
     }
     runs.push_back(j);
   }
