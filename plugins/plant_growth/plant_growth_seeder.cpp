@@ -64,12 +64,12 @@ bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw
 // points, which follow the grown path more closely, and then the raw polyline itself (its spline
 // needs up to N control points).
 void PlantGrowthSeeder::offer_last_resort(SeedRecorder& recorder, const Waypoints& raw) const {
+  // Unsmoothed and Bezier paths were scored as they are already: nothing else to try.
+  if (!strategies_.smoothing || strategies_.bezier) return;
   const SplineSpec& spline = recorder.problem().spline;
   double z = kInfinity;
   for (std::size_t m = 2 * spline.control_points;
-       strategies_.smoothing && !strategies_.bezier && !std::isfinite(z) &&
-       m <= 4 * spline.control_points;
-       m *= 2) {
+       !std::isfinite(z) && m <= 4 * spline.control_points; m *= 2) {
     z = recorder.offer_controls(
         fit_control_points(raw, m, spline.degree, std::max<std::size_t>(kFitSamples, 2 * m)));
   }
