@@ -1,14 +1,10 @@
 #include "sprout/refiner.hpp"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <optional>
-#include <system_error>
-#include <thread>
 
 #include "sprout/input_error.hpp"
+#include "sprout/parallel_for.hpp"
 #include "sprout/refine_acceptance.hpp"
 
 namespace sprout {
@@ -16,27 +12,22 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Refines one candidate into its slots. Nothing leaves a worker thread (that would be
-// std::terminate): what the caller must see lands in `error`, to be rethrown after the join.
+// Refines one candidate into its slots. An InputError (the user's to fix) and whatever the
+// acceptance itself throws reach parallel_for, which rethrows them as a sequential loop would.
 void refine_slot(const Refiner& refiner, const Problem& problem, const Candidate& seed,
-                 const RefineBudget& budget, Candidate& kept, RefineReport& report,
-                 std::exception_ptr& error) noexcept {
+                 const RefineBudget& budget, Candidate& kept, RefineReport& report) {
   const auto started = Clock::now();
   try {
-    try {
-      kept = refiner.refine_one(problem, seed, budget, report);
-    } catch (const InputError&) {
-      throw;  // the user's to fix, as from a sequential loop
-    } catch (const std::exception& e) {
-      // E.g. a user's cost term whose exact value() throws on the refined path: this candidate
-      // keeps its seed, the others are not disturbed.
-      report = RefineReport{};
-      report.status = "failure";
-      report.message = std::string("refinement failed: ") + e.what() + "; seed kept";
-      kept = accept_refinement(problem, seed, std::nullopt, report);
-    }
-  } catch (...) {
-    error = std::current_exception();
+    kept = refiner.refine_one(problem, seed, budget, report);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // E.g. a user's cost term whose exact value() throws on the refined path: this candidate
+    // keeps its seed, the others are not disturbed.
+    report = RefineReport{};
+    report.status = "failure";
+    report.message = std::string("refinement failed: ") + e.what() + "; seed kept";
+    kept = accept_refinement(problem, seed, std::nullopt, report);
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 }
@@ -44,9 +35,7 @@ void refine_slot(const Refiner& refiner, const Problem& problem, const Candidate
 }  // namespace
 
 std::size_t refine_threads(const Refiner& refiner, std::size_t threads, std::size_t candidates) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  if (!refiner.thread_safe()) threads = 1;
-  return std::max<std::size_t>(1, std::min(threads, candidates));
+  return refiner.thread_safe() ? worker_count(threads, candidates) : 1;
 }
 
 RefineResult Refiner::refine(const Problem& problem, const std::vector<Candidate>& candidates,
@@ -58,34 +47,9 @@ RefineResult Refiner::refine(const Problem& problem, const std::vector<Candidate
   // order does not depend on which thread finished first.
   result.candidates.resize(n);
   result.reports.resize(n);
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};  // after an error nothing new starts, as in a sequential loop
-  const auto work = [&] {
-    for (std::size_t i = 0; !stop.load() && (i = next.fetch_add(1)) < n;) {
-      refine_slot(*this, problem, candidates[i], budget, result.candidates[i], result.reports[i],
-                  errors[i]);
-      if (errors[i]) stop.store(true);
-    }
-  };
-  // The calling thread works too; with one thread no thread is started at all.
-  std::vector<std::thread> helpers;
-  const std::size_t count = refine_threads(*this, threads, n);
-  helpers.reserve(count - 1);
-  for (std::size_t k = 1; k < count; ++k) {
-    try {
-      helpers.emplace_back(work);
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had: fewer do the same work
-    }
-  }
-  work();
-  for (auto& t : helpers) t.join();
-  // Candidates are taken in index order, so every one before the first that failed has run:
-  // the first error in candidate order is the same for every thread count.
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(n, refine_threads(*this, threads, n), [&](std::size_t i) {
+    refine_slot(*this, problem, candidates[i], budget, result.candidates[i], result.reports[i]);
+  });
   rank_candidates(result.candidates);
   result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
