@@ -138,16 +138,46 @@ class CallbackState {
     own_stop_ = OwnStop::none;  // an exception outranks any earlier reason
     stop(OwnStop::exception, where);
   }
-  // The exact model has the last word on feasibility; it runs only when the surrogate improves
-  // on the best feasible point, so that it costs about one evaluation per accepted step.
+  // The exact model has the last word on feasibility. A point whose surrogate beats the best
+  // exactly feasible one so far waits in `pending_`; a batch is settled lowest surrogate first,
+  // stopping at the first feasible point, so that the exact model runs about once per batch
+  // rather than at every improving step. The best is the same as checking every point at once:
+  // the lowest surrogate among the exactly feasible points visited, the earliest on a tie.
   void remember_if_best_feasible(const double* x, double f) {
     if (best_x_ && !(f < best_f_)) return;
-    const double z = flat_.objective().total(flat_.path(x));
-    if (!std::isfinite(z)) return;
-    best_x_.emplace(x, x + flat_.dimension());
-    best_f_ = f;
-    best_z_ = z;
+    pending_.push_back({f, std::vector<double>(x, x + flat_.dimension())});
+    if (pending_.size() >= kPendingBatch) settle_pending();
   }
+
+ public:
+  // Settles what waits; run_nlopt calls it once more after optimize(). An exception of the exact
+  // model is kept as the objective's would be.
+  void settle_pending() noexcept {
+    try {
+      std::stable_sort(pending_.begin(), pending_.end(),
+                       [](const Pending& a, const Pending& b) { return a.f < b.f; });
+      for (Pending& p : pending_) {
+        if (best_x_ && !(p.f < best_f_)) break;
+        const double z = flat_.objective().total(flat_.path(p.x.data()));
+        if (!std::isfinite(z)) continue;
+        best_x_ = std::move(p.x);
+        best_f_ = p.f;
+        best_z_ = z;
+        break;
+      }
+    } catch (...) {
+      caught("the exact objective");
+    }
+    pending_.clear();
+  }
+
+ private:
+  struct Pending {
+    double f;
+    std::vector<double> x;
+  };
+  static constexpr std::size_t kPendingBatch = 32;
+  std::vector<Pending> pending_;
 
   nlopt::opt& opt_;
   const FlatObjective& flat_;
@@ -254,6 +284,7 @@ NloptOutcome run_nlopt(const NloptSettings& settings, NloptTask task) {
   NloptOutcome out;
   out.final_x = std::move(task.x0);
   out.status = optimize(opt, out.final_x, out.note);
+  state.settle_pending();
   switch (state.own_stop()) {
     case OwnStop::none:
       break;
