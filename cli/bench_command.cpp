@@ -101,7 +101,7 @@ int run(const BenchOptions& o) {
     config.refiner =
         refiners.create(config.refiner_name, refiners.default_options(config.refiner_name));
   }
-  config.refine_threads = o.threads;
+  config.threads = o.threads;
   config.runs = o.runs;
   config.budget = Budget{o.iterations, o.evaluations, 0};
   config.first_seed = o.seed;
@@ -166,8 +166,8 @@ Command add_bench_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--threads", o->threads,
-                   "With --refine: candidates refined at once (0: one per core); the result is "
-                   "the same")
+                   "Threads of each run's seeding and, with --refine, candidates refined at once "
+                   "(0: one per core); the result is the same")
       ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
   add_plugin_option(*command, o->plugins);

@@ -239,7 +239,8 @@ Command add_plan_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--threads", o->threads,
-                   "Candidates refined at once (0: one per core); the result is the same")
+                   "Threads of the seeding and candidates refined at once (0: one per core); the "
+                   "result is the same")
       ->capture_default_str();
   add_scenario_overrides(*command, o->overrides);
   command->add_option("--out", o->out, "Write the result JSON to this file (default stdout)");

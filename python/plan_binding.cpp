@@ -150,7 +150,8 @@ void bind_plan(py::module_& m) {
       py::arg("refine_options") = py::none(), py::arg("threads") = 0,
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
       "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
-      "threads: candidates refined at once (0: one per core); the result is the same for any");
+      "threads: threads of the seeding and candidates refined at once (0: one per core); the "
+      "result is the same for any");
   m.def(
       "seeders", [] { return seeder_registry().names(); },
       "The seeder names plan() takes (the built-in ones, then those of loaded plugins)");

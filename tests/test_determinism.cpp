@@ -1,6 +1,6 @@
 // The same scenario, seed and options give byte-identical result JSON, timings aside (they are
 // all in one "timing_ms" object): for every seeder, every refiner after MSPGPP, and whatever
-// the number of threads refining the candidates.
+// the number of threads seeding and refining the candidates.
 #include <doctest/doctest.h>
 
 #include "builtin_refiners.hpp"
@@ -46,6 +46,15 @@ TEST_CASE("determinism: every refiner gives the same result JSON twice") {
   for (const auto& name : builtin_refiner_registry().names()) {
     CAPTURE(name);
     CHECK(result_without_timing("mspgpp", name) == result_without_timing("mspgpp", name));
+  }
+}
+
+TEST_CASE("determinism: every seeder gives the same result JSON on 1, 2 and 3 threads") {
+  for (const auto& name : test::conformance_registry().names()) {
+    CAPTURE(name);
+    const std::string one = result_without_timing(name, "none", 1);
+    CHECK(one == result_without_timing(name, "none", 2));
+    CHECK(one == result_without_timing(name, "none", 3));
   }
 }
 

@@ -215,9 +215,12 @@ TEST_CASE("ipopt refiner: lowers the exact Z of MSPGPP seeds on paper") {
     CAPTURE(report.message);
     CHECK(report.before == seeds.candidates[i].evaluation.total);
     CHECK(report.after <= report.before);
-    // Ipopt seldom meets tol on the piecewise-smooth surrogate: the stall rule ends the run.
+    // Ipopt seldom meets tol on the piecewise-smooth surrogate: the stall rule ends the run, or
+    // the evaluation budget does while it still improves.
+    const bool spent = report.status == "stopped_by_callback" &&
+                       report.message.find("evaluation budget") != std::string::npos;
     CHECK((report.status == "stalled" || report.status == "success" ||
-           report.status == "acceptable"));
+           report.status == "acceptable" || spent));
     CHECK(report.evaluations > 0);
     CHECK(report.iterations > 0);
     CHECK(report.seconds > 0);

@@ -62,10 +62,15 @@ TEST_CASE("strategies: multi_objective ranks by Z, not length (a lower best Z)")
 }
 
 TEST_CASE("strategies: threat_sphere keeps grown paths out of the hard radii") {
-  // PGPP's obstacles are R_o: some of its paths cross a threat sphere and score infeasible.
-  const SeedResult off = seed_with("pgpp", {"choice_pool=6"}, 100);
-  const SeedResult on = seed_with("pgpp", {"threat_sphere=on"}, 100);
-  CHECK(on.infeasible_offers < off.infeasible_offers);
+  // PGPP's obstacles are R_o: now and then one of its paths crosses a threat sphere and scores
+  // infeasible (a few in 500 runs); with the sphere as the obstacle, none does.
+  std::size_t off = 0, on = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    off += seed_with("pgpp", {"choice_pool=6"}, 100, seed).infeasible_offers;
+    on += seed_with("pgpp", {"threat_sphere=on"}, 100, seed).infeasible_offers;
+  }
+  CHECK(off > 0);
+  CHECK(on == 0);
 }
 
 TEST_CASE("strategies: choice_pool makes the runs of one seeding differ") {

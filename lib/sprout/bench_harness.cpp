@@ -76,8 +76,8 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
       for (std::size_t r = 0; r < config.runs; ++r) {
         if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
         const std::uint64_t seed = config.first_seed + r;
-        const SeedResult s =
-            seeders[k]->seed(problem, SeedRequest{seed, config.budget, config.candidates});
+        const SeedResult s = seeders[k]->seed(
+            problem, SeedRequest{seed, config.budget, config.candidates, config.threads});
         BenchRun run;
         run.scenario = scenario->name;
         run.seeder = config.seeders[k];
@@ -98,8 +98,8 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
           BenchRun refined = run;
           refined.seeder = config.seeders[k] + " + " + config.refiner_name;
           if (s.found()) {
-            const RefineResult rr = config.refiner->refine(
-                problem, s.candidates, config.refine_budget, config.refine_threads);
+            const RefineResult rr =
+                config.refiner->refine(problem, s.candidates, config.refine_budget, config.threads);
             refined.best = rr.candidates.front().evaluation;
             refined.best_path = rr.candidates.front().path;
             refined.route = rr.candidates.front().route;

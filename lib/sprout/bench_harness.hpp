@@ -25,7 +25,8 @@ struct BenchConfig {
   std::shared_ptr<const Refiner> refiner;
   std::string refiner_name;
   RefineBudget refine_budget;
-  std::size_t refine_threads = 0;  // candidates refined at once (0: one per core)
+  // Threads of each run's seeding and candidates refined at once (0: one per core).
+  std::size_t threads = 0;
   // The objective of each scenario (for example with a plugin's cost terms); when empty, the
   // paper's: Z1..Z4 with the scenario's weights.
   std::function<std::shared_ptr<const Objective>(std::shared_ptr<const Scenario>)> objective;

@@ -51,6 +51,7 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   PlanResult out;
 
   SeedRequest seeding = request.seeding;
+  seeding.threads = request.threads;
   const double seed_share = refiner ? request.seed_time_share : 1.0;
   seeding.budget.seconds = tighter(seeding.budget.seconds, request.time_limit * seed_share);
   try {

@@ -11,14 +11,14 @@
 namespace sprout {
 
 struct PlanRequest {
-  SeedRequest seeding;         // seed, the seeder's budget and k
+  SeedRequest seeding;         // seed, the seeder's budget and k (its threads are `threads`)
   RefineBudget refine_budget;  // per candidate
   // The whole plan, seconds (0: none). When refining, the seeder may use at most
   // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
   double time_limit = 0;
   double seed_time_share = 0.5;
-  // Candidates refined at once (0: one per core; at most 256). The result does not depend on it
-  // (Refiner::refine).
+  // Threads of the seeding (SeedRequest::threads) and candidates refined at once (0: one per
+  // core; at most 256). The result does not depend on it (Refiner::refine).
   std::size_t threads = 0;
 };
 

@@ -61,6 +61,11 @@ bool SeedRecorder::may_continue() {
   return true;
 }
 
+std::size_t SeedRecorder::iterations_left() const {
+  const std::size_t cap = request_.budget.iterations;
+  return iterations_ < cap ? cap - iterations_ : 0;
+}
+
 void SeedRecorder::end_iteration() {
   ++iterations_;
   history_.push_back(best());

@@ -42,6 +42,8 @@ class SeedRecorder {
   const std::vector<Candidate>& pool() const { return pool_; }
   std::size_t evaluations() const { return evaluations_; }
   std::size_t iteration() const { return iterations_ + 1; }  // the one now running, 1-based
+  // Iterations the budget still allows (other limits may end the seeding sooner).
+  std::size_t iterations_left() const;
   const Problem& problem() const { return problem_; }
 
   SeedResult finish();

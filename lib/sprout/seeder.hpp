@@ -37,6 +37,9 @@ struct SeedRequest {
   std::uint64_t seed = 1;
   Budget budget;
   std::size_t candidates = 5;  // k: at most this many candidates, each the best of its route
+  // Threads the seeder may use (0: one per core). The result never depends on it; a seeder that
+  // has no independent work to share out runs on one.
+  std::size_t threads = 1;
 };
 
 struct Candidate {

@@ -48,14 +48,12 @@ const GrowthParams& checked(const GrowthParams& p) {
 class Run {
  public:
   Run(const Scenario& scenario, const GrowthParams& params, const ObstacleModel& model,
-      const CubeLattice& lattice, const RouteShade* shade, Rng& rng)
+      const CubeLattice& lattice, Rng& rng)
       : s_(scenario),
         p_(params),
         rng_(rng),
         model_(model),
-        field_(model_, lattice, params.shadow_factor, params.danger_shadow) {
-    field_.set_route_shade(shade, params.route_shade);
-  }
+        field_(model_, lattice, params.shadow_factor, params.danger_shadow) {}
 
   GrowthOutcome run() {
     GrowthOutcome out;
@@ -206,10 +204,40 @@ Grower::Grower(const Scenario& scenario, const GrowthParams& params)
       model_(scenario, params.threat_sphere),
       lattice_(params.search_radius, params.bond) {}
 
-GrowthOutcome Grower::grow(Rng& rng, const RouteShade* shade, std::size_t max_cycles) const {
+GrowthOutcome Grower::grow(Rng& rng, std::size_t max_cycles) const {
   GrowthParams params = params_;
   if (max_cycles > 0) params.max_cycles = std::min(params.max_cycles, max_cycles);
-  return Run(scenario_, params, model_, lattice_, shade, rng).run();
+  return Run(scenario_, params, model_, lattice_, rng).run();
+}
+
+GrowthOutcome Grower::grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles) const {
+  GrowthParams params = params_;
+  if (max_cycles > 0) params.max_cycles = std::min(params.max_cycles, max_cycles);
+  // Each leg is a run of its own between its own ends: the light field and the growth read the
+  // light source from the scenario, so each leg sees a copy with that leg's start and target.
+  GrowthOutcome out;
+  Vec3 from = scenario_.start;
+  for (const Vec3& to : {patch, scenario_.target}) {
+    Scenario leg = scenario_;
+    leg.start = from;
+    leg.target = to;
+    const ObstacleModel model(leg, params.threat_sphere);
+    const GrowthOutcome part = Run(leg, params, model, lattice_, rng).run();
+    out.cycles += part.cycles;
+    out.nodes += part.nodes;
+    out.light_evaluations += part.light_evaluations;
+    if (!part.path) {
+      out.path.reset();
+      return out;
+    }
+    if (!out.path) {
+      out.path = part.path;
+    } else {
+      out.path->insert(out.path->end(), part.path->begin() + 1, part.path->end());
+    }
+    from = to;
+  }
+  return out;
 }
 
 GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rng) {

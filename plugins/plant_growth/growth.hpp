@@ -8,7 +8,6 @@
 
 #include "plant_growth/cube_lattice.hpp"
 #include "plant_growth/obstacle_model.hpp"
-#include "plant_growth/route_shade.hpp"
 #include "sprout/rng.hpp"
 #include "sprout/scenario.hpp"
 #include "sprout/types.hpp"
@@ -41,9 +40,6 @@ struct GrowthParams {
   // The growth cube is drawn among this many brightest cubes (eq. 16 restricted to them); 1
   // always takes the brightest. At most LightField::kBrightest (6).
   std::size_t choice_pool = 1;
-  // Route exploration (sprout's extension, route_shade.hpp): in a run given a RouteShade, the
-  // shaded cubes keep this much of their light.
-  double route_shade = 0.3;
 };
 
 struct GrowthOutcome {
@@ -69,9 +65,14 @@ GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rn
 class Grower {
  public:
   Grower(const Scenario& scenario, const GrowthParams& params);
-  // One run; in `shade` (when given) the light is dimmed by params.route_shade. max_cycles, when
-  // not 0, tightens params.max_cycles for this run.
-  GrowthOutcome grow(Rng& rng, const RouteShade* shade = nullptr, std::size_t max_cycles = 0) const;
+  // One run. max_cycles, when not 0, tightens params.max_cycles for this run.
+  GrowthOutcome grow(Rng& rng, std::size_t max_cycles = 0) const;
+  // A run lit first from a light patch (light_patch.hpp) and then from the target: a growth from
+  // the start to the patch, then one from the patch on to the target, each a run of its own with
+  // at most max_cycles cycles (when not 0). The path is the two joined; nullopt when either fails.
+  GrowthOutcome grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles = 0) const;
+  // Whether a node may stand at p (ObstacleModel::free_point).
+  bool free_point(const Vec3& p) const { return model_.free_point(p); }
 
  private:
   const Scenario& scenario_;

@@ -46,13 +46,11 @@ void LightField::keep_brightest(std::uint32_t cube, double light) {
   brightest_light_[i] = light;
 }
 
-// The light of a cube before threats, terrain and danger zones: the unshadowed light, times the
-// route shade where it falls.
+// The light of a cube before threats, terrain and danger zones: the unshadowed light.
 double LightField::bound(std::size_t cube) const {
   const Vec3 centre = bud_ + lattice_->offset(cube);
-  const double light =
-      reach2_ / std::max((model_->scenario().target - centre).squaredNorm(), kMinSquaredDistance);
-  return route_shade_ && route_shade_->covers(centre) ? light * route_shade_factor_ : light;
+  return reach2_ /
+         std::max((model_->scenario().target - centre).squaredNorm(), kMinSquaredDistance);
 }
 
 double LightField::ground_under(std::size_t cube, const Vec3& centre) {
@@ -165,11 +163,8 @@ void LightField::illuminate(const Vec3& bud) {
       if (nearest > 0 && reach2_ / (nearest * nearest) < dimmest * (1 - 1e-12)) break;
     }
     const Vec3 centre = bud + lattice_->offset(c);
-    double most = reach2_ / std::max((target - centre).squaredNorm(),
-                                     kMinSquaredDistance);  // bound(c), inlined (hot)
-    // The route shade is one grid look-up: it goes into the bound, so that shaded cubes are
-    // skipped as cheaply as dim ones.
-    if (route_shade_ && route_shade_->covers(centre)) most *= route_shade_factor_;
+    const double most = reach2_ / std::max((target - centre).squaredNorm(),
+                                           kMinSquaredDistance);  // bound(c), inlined (hot)
     // Dimmer than the kBrightest-th lit cube whatever its shadows: it cannot be among them (a
     // tie could still displace by index, so it is lit).
     if (brightest_count_ == kBrightest && most < brightest_light_[kBrightest - 1]) continue;

@@ -20,7 +20,6 @@
 
 #include "plant_growth/cube_lattice.hpp"
 #include "plant_growth/obstacle_model.hpp"
-#include "plant_growth/route_shade.hpp"
 #include "sprout/rng.hpp"
 #include "sprout/types.hpp"
 
@@ -46,12 +45,6 @@ class LightField {
   // bright ones come first. The brightest are exactly those of the complete field. No
   // allocation.
   void illuminate(const Vec3& bud);
-  // Route exploration: cubes that `shade` covers keep `factor` of their light (null: none). The
-  // shade must outlive the illuminations it is set for.
-  void set_route_shade(const RouteShade* shade, double factor) {
-    route_shade_ = shade;
-    route_shade_factor_ = factor;
-  }
   // Lights every cube (light() and total() need it; draw() calls it). No allocation.
   void complete();
 
@@ -108,8 +101,6 @@ class LightField {
   // Zones that may contain or shadow some cube of the current bud (a bounding test per bud).
   std::vector<std::size_t> near_zones_, shadow_zones_, danger_zones_;
   bool danger_shadow_ = false;
-  const RouteShade* route_shade_ = nullptr;
-  double route_shade_factor_ = 1;
 };
 
 }  // namespace sprout::plant_growth

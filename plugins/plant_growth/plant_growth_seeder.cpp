@@ -2,17 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <optional>
+#include <vector>
 
 #include "plant_growth/clearance_push.hpp"
+#include "plant_growth/light_patch.hpp"
 #include "sprout/bspline.hpp"
 #include "sprout/constants.hpp"
+#include "sprout/parallel_for.hpp"
 #include "sprout/seed_recorder.hpp"
 
 namespace sprout::plant_growth {
 
-PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies, double shade_width)
-    : growth_(growth), strategies_(strategies), shade_width_(shade_width) {
+PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies)
+    : growth_(growth), strategies_(strategies) {
   growth_.threat_sphere = strategies_.threat_sphere;
   growth_.avoidance_cone = strategies_.avoidance_cone;
   growth_.danger_shadow = strategies_.danger_shadow;
@@ -20,19 +25,27 @@ PlantGrowthSeeder::PlantGrowthSeeder(GrowthParams growth, Strategies strategies,
 
 namespace {
 
-// Route exploration: a run in the shade that wanders for this many times as long as the longest
-// run in full light gives up; its buds are circling the shade, not finding a way past it.
-constexpr double kShadedCycles = 2;
+// The runs of one round grow at once (they are independent). The first of a round grows in full
+// light, as the paper's runs do; with explore_routes the others are lit from a light patch first.
+constexpr std::size_t kRoundRuns = 5;
+// A leg toward a light patch, or on from it, that has not reached its end after this many times
+// as many growth cycles as the longest run in full light gives up: its buds are circling
+// obstacles round the patch, and would otherwise wander until they age out.
+constexpr double kPatchCycles = 2;
 // Points of a grown path that a smoothing fit matches (fit_control_points' default).
 constexpr std::size_t kFitSamples = 200;
 
-// The half-width of a shaded corridor when the option leaves it to the scenario: the smallest
-// danger radius L (eq. 19), the width of the narrowest zone that a route's corridor skirts.
-double derived_shade_width(const Scenario& s, double option) {
-  if (option > 0) return option;
-  double width = kInfinity;
-  for (const ThreatZone& zone : s.zones) width = std::min(width, zone.radii.danger);
-  return std::isfinite(width) ? width : 0.1 * (s.target - s.start).norm();
+// The length a path must stay under to beat the pool's best Z: Z >= b1 * Z1 when every other
+// term is non-negative, as the paper's are (a user's term that can go negative makes this a
+// heuristic). Infinite before anything is held, or without a weighted length term.
+double length_bound(const Objective& objective, const SeedRecorder& recorder) {
+  double b1 = 0;
+  for (const auto& t : objective.terms()) {
+    if (t.term->name() == "length") b1 = t.weight;
+  }
+  double best = kInfinity;
+  for (const Candidate& c : recorder.pool()) best = std::min(best, c.evaluation.total);
+  return b1 > 0 ? best / b1 : kInfinity;
 }
 
 }  // namespace
@@ -77,37 +90,53 @@ void PlantGrowthSeeder::offer_last_resort(SeedRecorder& recorder, const Waypoint
   if (!std::isfinite(z)) recorder.offer_path(resample_by_arc_length(raw, n));
 }
 
-// Each iteration is one complete growth run from the start (Fig. 7). With explore_routes, run r
-// grows in the shade of the pool's (r mod k)-th best route (none when r mod k is 0, or when the
-// pool holds fewer routes): one run in k is the paper's growth in full light, the others grow
-// beside the best route, the second best, and so on, and the pool keeps the best path of each.
+// Each iteration is one complete growth run from the start (Fig. 7). The runs go in rounds of
+// kRoundRuns: the first of a round grows in full light; with explore_routes, each of the others
+// is lit first from a light patch drawn in the informed set of the best path held
+// (light_patch.hpp), so that the pool, which keeps the best path of each route, fills with routes
+// beside the brightest. The runs of a round are independent, each with its own generator and
+// patch drawn from the seed in run order, so they may grow on several threads at once; their paths
+// are offered in run order, and the result is the same for every thread count.
 SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& request) const {
   const Scenario& s = problem.scenario();
   SeedRecorder recorder(problem, request,
                         strategies_.multi_objective ? Ranking::cost : Ranking::length);
   Rng rng(request.seed);
   const Grower grower(s, growth_);
-  std::optional<RouteShade> shade;
-  if (strategies_.explore_routes) shade.emplace(s, derived_shade_width(s, shade_width_));
-  const std::size_t turns = std::max<std::size_t>(1, request.candidates);
+  const auto may_stand = [&grower](const Vec3& p) { return grower.free_point(p); };
   std::size_t longest_in_light = 0;
+  const std::size_t k = std::max<std::size_t>(1, request.candidates);
   std::vector<Waypoints> unsmoothed;  // grown paths no smoothing made feasible (the first k)
-  for (std::size_t run = 0; recorder.may_continue(); ++run) {
-    const std::size_t turn = run % turns;
-    if (shade) {
-      shade->clear();
-      if (turn > 0 && turn <= recorder.pool().size()) shade->add(recorder.pool()[turn - 1].path);
+  std::vector<std::uint64_t> run_seeds(kRoundRuns);
+  std::vector<std::optional<Vec3>> patches(kRoundRuns);
+  std::vector<GrowthOutcome> outcomes(kRoundRuns);
+  while (recorder.may_continue()) {
+    const std::size_t runs = std::min(kRoundRuns, recorder.iterations_left());
+    const double bound = length_bound(*problem.objective, recorder);
+    for (std::size_t t = 0; t < runs; ++t) {
+      run_seeds[t] = rng.next();
+      patches[t].reset();
+      if (t > 0 && strategies_.explore_routes) {
+        patches[t] = draw_light_patch(s, bound, may_stand, rng);
+      }
     }
-    const bool shaded = shade && !shade->empty();
-    const auto cycle_cap =
-        shaded ? static_cast<std::size_t>(kShadedCycles * static_cast<double>(longest_in_light))
-               : 0;
-    const GrowthOutcome outcome = grower.grow(rng, shaded ? &*shade : nullptr, cycle_cap);
-    if (!shaded && outcome.path) longest_in_light = std::max(longest_in_light, outcome.cycles);
-    if (outcome.path && !offer_grown(recorder, *outcome.path) && unsmoothed.size() < turns) {
-      unsmoothed.push_back(*outcome.path);
+    const auto patch_cap =
+        static_cast<std::size_t>(kPatchCycles * static_cast<double>(longest_in_light));
+    parallel_for(runs, request.threads, [&](std::size_t t) {
+      Rng run_rng(run_seeds[t]);
+      outcomes[t] =
+          patches[t] ? grower.grow_through(run_rng, *patches[t], patch_cap) : grower.grow(run_rng);
+    });
+    for (std::size_t t = 0; t < runs && (t == 0 || recorder.may_continue()); ++t) {
+      const GrowthOutcome& outcome = outcomes[t];
+      if (!patches[t] && outcome.path) {
+        longest_in_light = std::max(longest_in_light, outcome.cycles);
+      }
+      if (outcome.path && !offer_grown(recorder, *outcome.path) && unsmoothed.size() < k) {
+        unsmoothed.push_back(*outcome.path);
+      }
+      recorder.end_iteration();
     }
-    recorder.end_iteration();
   }
   if (recorder.pool().empty()) {
     for (const Waypoints& raw : unsmoothed) offer_last_resort(recorder, raw);
@@ -141,12 +170,6 @@ std::vector<OptionSpec> growth_options() {
        static_cast<double>(d.max_buds), 1, 10000},
       {"choice_pool", "growth cube drawn among this many brightest cubes (1: the brightest)",
        OptionKind::integer, 6, 1, 6},
-      {"route_shade", "light kept in the corridor of a route already held (explore_routes)",
-       OptionKind::real, d.route_shade, 0, 1},
-      {"shade_width",
-       "half-width of a shaded route corridor, m (explore_routes; 0: the smallest danger "
-       "radius)",
-       OptionKind::real, 0, 0, 100000},
   };
 }
 
@@ -166,9 +189,11 @@ std::vector<OptionSpec> all_options(const Strategies& preset) {
       flag("bezier", "smooth by eq. 29's Bezier curve, not the B-spline", preset.bezier));
   options.push_back(flag("multi_objective", "rank paths by the exact Z, not by length (eq. 12)",
                          preset.multi_objective));
-  options.push_back(flag("explore_routes",
-                         "runs take turns in the shade of the best routes held (extension)",
-                         preset.explore_routes));
+  options.push_back(
+      flag("explore_routes",
+           "four runs in five are lit first from a light patch, to reach other routes "
+           "(extension)",
+           preset.explore_routes));
   return options;
 }
 
@@ -186,7 +211,6 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
   g.max_age = static_cast<int>(o.integer("max_age"));
   g.max_buds = static_cast<std::size_t>(o.integer("max_buds"));
   g.choice_pool = static_cast<std::size_t>(o.integer("choice_pool"));
-  g.route_shade = o.real("route_shade");
   Strategies st;
   st.threat_sphere = o.flag("threat_sphere");
   st.avoidance_cone = o.flag("avoidance_cone");
@@ -195,7 +219,7 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
   st.bezier = o.flag("bezier");
   st.multi_objective = o.flag("multi_objective");
   st.explore_routes = o.flag("explore_routes");
-  return std::make_unique<PlantGrowthSeeder>(g, st, o.real("shade_width"));
+  return std::make_unique<PlantGrowthSeeder>(g, st);
 }
 
 }  // namespace

@@ -18,15 +18,13 @@ struct Strategies {
   bool smoothing = false;        // §III-D: a B-spline through the grown path
   bool bezier = false;           // smoothing by eq. 29 as printed (a Bezier curve) instead
   bool multi_objective = false;  // rank paths by the exact Z (eq. 12) rather than by length
-  // Runs take turns in the shade of the best routes held (route_shade.hpp; sprout's extension).
+  // Runs lit first from a light patch, to reach other routes (light_patch.hpp; sprout's extension).
   bool explore_routes = false;
 };
 
 class PlantGrowthSeeder final : public Seeder {
  public:
-  // shade_width: the half-width of a shaded corridor, m (with explore_routes; 0: the smallest
-  // danger radius of the scenario's threats).
-  PlantGrowthSeeder(GrowthParams growth, Strategies strategies, double shade_width = 0);
+  PlantGrowthSeeder(GrowthParams growth, Strategies strategies);
   SeedResult seed(const Problem& problem, const SeedRequest& request) const override;
 
  private:
@@ -35,7 +33,6 @@ class PlantGrowthSeeder final : public Seeder {
 
   GrowthParams growth_;
   Strategies strategies_;
-  double shade_width_;
 };
 
 // The registry entries "mspgpp" (every switch on but bezier) and "pgpp" (all off).
