@@ -14,6 +14,7 @@
 #include "sprout/bspline.hpp"
 #include "sprout/feasibility.hpp"
 #include "sprout/seed_recorder.hpp"
+#include "sprout/smoothed_offer.hpp"
 
 using namespace sprout;
 using namespace sprout::rrt;
@@ -118,26 +119,61 @@ TEST_CASE("rrt: the same generator state builds the same tree, another seed anot
   CHECK(ta.nodes != tc.nodes);
 }
 
-TEST_CASE("rrt: one iteration is one tree build, its raw path resampled and not smoothed") {
+TEST_CASE("rrt: one iteration is one tree build, its path smoothed, raw only when no try is") {
   const auto s = test::paper();
   const Problem problem{std::make_shared<const Objective>(s), SplineSpec{}};
-  const SeedResult r = RrtSeeder(RrtParams{}).seed(problem, SeedRequest{5, Budget{1, 0, 0}, 5});
-  CHECK(r.iterations == 1);
-  // The seeder splits one stream per build from the request seed: rebuild the first tree by hand.
+  std::size_t smoothed = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    CAPTURE(seed);
+    const SeedRequest request{seed, Budget{1, 0, 0}, 5};
+    const SeedResult r = RrtSeeder(RrtParams{}).seed(problem, request);
+    CHECK(r.iterations == 1);
+    // The seeder splits one stream per build from the request seed: rebuild the first tree by
+    // hand, and smooth it as the seeder should.
+    Rng rng(seed);
+    Rng tree_rng = rng.split();
+    const RrtTree tree = build_tree(*s, ObstacleModel(*s, true), RrtParams{}, tree_rng);
+    REQUIRE(tree.path);
+    SeedRecorder by_hand(problem, request);
+    const double z = offer_smoothed(by_hand, *tree.path);
+    if (std::isfinite(z)) {
+      ++smoothed;
+      REQUIRE(r.found());
+      CHECK(r.candidates.front().control_points.size() == SplineSpec{}.control_points);
+      CHECK(r.candidates.front().evaluation.total == z);
+      CHECK(r.evaluations == by_hand.evaluations());
+      continue;
+    }
+    // No smoothed try is feasible: the raw path, carried as the spline that reproduces it.
+    const Waypoints raw = resample_by_arc_length(*tree.path, s->evaluation.samples);
+    CHECK(r.evaluations > by_hand.evaluations());
+    if (r.found()) {
+      const double z_raw = problem.objective->evaluate(raw).total;
+      CHECK(std::fabs(r.candidates.front().evaluation.total - z_raw) <=
+            SeedRecorder::kFitTolerance * z_raw);
+    }
+  }
+  CHECK(smoothed > 0);
+}
+
+TEST_CASE("rrt: with smoothing off, the raw path is the candidate (the paper's comparison)") {
+  const auto s = test::paper();
+  const Problem problem{std::make_shared<const Objective>(s), SplineSpec{}};
+  const SeedResult r =
+      RrtSeeder(RrtParams{}, false).seed(problem, SeedRequest{5, Budget{1, 0, 0}, 5});
   Rng rng(5);
   Rng tree_rng = rng.split();
   const RrtTree tree = build_tree(*s, ObstacleModel(*s, true), RrtParams{}, tree_rng);
   REQUIRE(tree.path);
-  // One evaluation of the raw path, then one per spline fitted to it.
-  CHECK(r.evaluations >= 2);
-  const Waypoints expected = resample_by_arc_length(*tree.path, s->evaluation.samples);
+  const Waypoints raw = resample_by_arc_length(*tree.path, s->evaluation.samples);
   if (r.found()) {
-    // Carried as the spline that reproduces it: within 0.5 % of the raw path's Z.
-    const double z = problem.objective->evaluate(expected).total;
+    // Carried as the spline that reproduces it, with more control points than a smoothed one.
+    const double z = problem.objective->evaluate(raw).total;
     CHECK(std::fabs(r.candidates.front().evaluation.total - z) <= SeedRecorder::kFitTolerance * z);
+    CHECK(r.candidates.front().control_points.size() > SplineSpec{}.control_points);
   } else {
     REQUIRE(r.best_infeasible.size() == 1);
-    CHECK(r.best_infeasible.front().path == expected);
+    CHECK(r.best_infeasible.front().path == raw);
   }
 }
 

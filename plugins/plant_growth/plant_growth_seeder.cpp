@@ -7,12 +7,12 @@
 #include <optional>
 #include <vector>
 
-#include "plant_growth/clearance_push.hpp"
 #include "plant_growth/light_patch.hpp"
 #include "sprout/bspline.hpp"
 #include "sprout/constants.hpp"
 #include "sprout/parallel_for.hpp"
 #include "sprout/seed_recorder.hpp"
+#include "sprout/smoothed_offer.hpp"
 
 namespace sprout::plant_growth {
 
@@ -50,27 +50,15 @@ double length_bound(const Objective& objective, const SeedRecorder& recorder) {
 
 }  // namespace
 
-// A grown path hugs its obstacles, so a smooth curve through it can cut into an obstacle the
-// polyline avoided. The smoothing then fits the same control points to the grown path pushed
-// clear of the threats and the terrain by R_u, 2 R_u and 4 R_u: more control points would follow
-// the corners more closely, but a refiner's time grows steeply with them (SLSQP: 57 ms for a
-// 12-point candidate on `paper`, 7.6 s for a 48-point one). Returns false when every try is
-// infeasible. Every try is an exact evaluation and is counted.
+// Scores one grown path: as it is without smoothing, as eq. 29's Bezier curve, or as a small
+// B-spline (smoothed_offer.hpp). Returns false when it is infeasible.
 bool PlantGrowthSeeder::offer_grown(SeedRecorder& recorder, const Waypoints& raw) const {
   const std::size_t n = recorder.problem().scenario().evaluation.samples;
-  if (!strategies_.smoothing)
+  if (!strategies_.smoothing) {
     return std::isfinite(recorder.offer_path(resample_by_arc_length(raw, n)));
-  if (strategies_.bezier) return std::isfinite(recorder.offer_path(bezier_smooth(raw, n)));
-  const SplineSpec& spline = recorder.problem().spline;
-  const Scenario& s = recorder.problem().scenario();
-  double z = recorder.offer_controls(fit_control_points(raw, spline.control_points, spline.degree));
-  const Waypoints dense = resample_by_arc_length(raw, kFitSamples);
-  for (double margin = s.uav.safe_radius; !std::isfinite(z) && margin <= 4 * s.uav.safe_radius;
-       margin *= 2) {
-    z = recorder.offer_controls(
-        fit_to_samples(push_clear(s, dense, margin), spline.control_points, spline.degree));
   }
-  return std::isfinite(z);
+  if (strategies_.bezier) return std::isfinite(recorder.offer_path(bezier_smooth(raw, n)));
+  return std::isfinite(offer_smoothed(recorder, raw));
 }
 
 // The last resort, when no smoothed path of the whole seeding was feasible: 2x and 4x the control

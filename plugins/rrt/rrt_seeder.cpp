@@ -1,17 +1,22 @@
 #include "rrt/rrt_seeder.hpp"
 
+#include <cmath>
+
 #include "sprout/bspline.hpp"
 #include "sprout/seed_recorder.hpp"
+#include "sprout/smoothed_offer.hpp"
 
 namespace sprout::rrt {
 
-RrtSeeder::RrtSeeder(RrtParams params) : params_(params) {}
+RrtSeeder::RrtSeeder(RrtParams params, bool smoothing) : params_(params), smoothing_(smoothing) {}
 
 // One iteration is one complete tree build from the start: a build that reaches the target offers
-// its path (one exact evaluation), one that exhausts max_samples offers nothing. Threats are solid
-// out to their hard radius (the threat sphere), the radius at which the exact model collides, so
-// that a clear tree gives a feasible path. Each build draws from its own split stream: the same
-// request seed repeats every tree.
+// its path smoothed into a small B-spline, as MSPGPP's (smoothed_offer.hpp; a sampling planner's
+// usual post-processing, as OMPL's B-spline smoothing), and the polyline itself only when no
+// smoothed try is feasible or smoothing is off; a build that exhausts max_samples offers nothing.
+// Threats are solid out to their hard radius (the threat sphere), the radius at which the exact
+// model collides, so that a clear tree gives a feasible path. Each build draws from its own split
+// stream: the same request seed repeats every tree.
 SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) const {
   const Scenario& s = problem.scenario();
   const plant_growth::ObstacleModel obstacles(s, /*threat_sphere=*/true);
@@ -20,7 +25,9 @@ SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) c
   while (recorder.may_continue()) {
     Rng tree_rng = rng.split();
     const RrtTree tree = build_tree(s, obstacles, params_, tree_rng);
-    if (tree.path) recorder.offer_path(resample_by_arc_length(*tree.path, s.evaluation.samples));
+    if (tree.path && !(smoothing_ && std::isfinite(offer_smoothed(recorder, *tree.path)))) {
+      recorder.offer_path(resample_by_arc_length(*tree.path, s.evaluation.samples));
+    }
     recorder.end_iteration();
   }
   return recorder.finish();
@@ -36,6 +43,8 @@ std::vector<OptionSpec> rrt_options() {
        static_cast<double>(d.max_samples), 1, 1000000},
       {"goal_bias", "chance that a sample is the target itself", OptionKind::real, d.goal_bias, 0,
        1},
+      {"smoothing", "smooth each path into a small B-spline (off: the raw path, as the paper)",
+       OptionKind::boolean, 1, 0, 1},
   };
 }
 
@@ -44,7 +53,7 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
   p.step = o.real("step");
   p.max_samples = static_cast<std::size_t>(o.integer("max_samples"));
   p.goal_bias = o.real("goal_bias");
-  return std::make_unique<RrtSeeder>(p);
+  return std::make_unique<RrtSeeder>(p, o.flag("smoothing"));
 }
 
 }  // namespace
@@ -52,7 +61,7 @@ std::unique_ptr<Seeder> create_from(const OptionValues& o) {
 SeederInfo rrt_info() {
   return {"rrt",
           "rapidly-exploring random tree (the paper's comparison): one tree per iteration, its "
-          "raw zigzag path unsmoothed",
+          "path smoothed into a small B-spline (smoothing=off: the raw zigzag path)",
           {"multi_candidate", "uses_terrain", "stochastic"},
           rrt_options(),
           create_from};

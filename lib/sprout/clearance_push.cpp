@@ -1,6 +1,6 @@
-#include "plant_growth/clearance_push.hpp"
+#include "sprout/clearance_push.hpp"
 
-namespace sprout::plant_growth {
+namespace sprout {
 
 Waypoints push_clear(const Scenario& scenario, Waypoints points, double margin) {
   for (std::size_t i = 1; i + 1 < points.size(); ++i) {
@@ -21,4 +21,4 @@ Waypoints push_clear(const Scenario& scenario, Waypoints points, double margin) 
   return points;
 }
 
-}  // namespace sprout::plant_growth
+}  // namespace sprout
