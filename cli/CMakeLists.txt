@@ -5,6 +5,9 @@ target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine
 if(TARGET sprout::pagmo)
   target_link_libraries(sprout PRIVATE sprout::pagmo)  # pagmo:* seeders, `sprout pareto`
 endif()
+if(TARGET sprout_gdal)
+  add_dependencies(sprout sprout_gdal)  # loaded, not linked, to read a DEM (lib/gdal/)
+endif()
 file(RELATIVE_PATH SPROUT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(sprout PROPERTIES INSTALL_RPATH "$ORIGIN/${SPROUT_BIN_TO_LIB}")
 install(TARGETS sprout)

@@ -12,11 +12,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)
 # Threads: refinement runs candidates on a pool of std::threads (refiner.cpp).
 find_package(Threads REQUIRED)
-# ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp).
+# ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp) and the GDAL module (gdal_module.cpp).
 target_link_libraries(sprout_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::GEOGRAPHICLIB Threads::Threads ${CMAKE_DL_LIBS}
           $<BUILD_INTERFACE:sprout_warnings>)
+# GDAL is called from the GDAL module only (gdal/, sprout/gdal_module.hpp).
+add_subdirectory(gdal)
 
 # kVersion is what a plugin is checked against; it must be the project's version.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/version.hpp SPROUT_VERSION_LINE REGEX "kVersion")

@@ -1,11 +1,8 @@
 #include "sprout/geo_io.hpp"
 
-#include <gdal_priv.h>
-#include <ogr_spatialref.h>
-
 #include <cmath>
-#include <memory>
 
+#include "sprout/gdal_module.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/scenario.hpp"
 
@@ -58,18 +55,14 @@ void resolve_geo(GeoSpec& geo, const TerrainSpec& terrain) {
                      "\"dem\" needs the DEM placed by its own georeference, but terrain.cell_size "
                      "places it in file order; give \"geo\" an origin instead");
   }
-  GDALAllRegister();
-  std::unique_ptr<GDALDataset> dataset(
-      GDALDataset::Open(terrain.dem.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
-  const OGRSpatialReference* crs = dataset ? dataset->GetSpatialRef() : nullptr;
-  if (!crs) throw InputError("geo", "\"dem\": the DEM '" + terrain.dem.file + "' has no CRS");
-  if (!crs->IsProjected()) {
+  const DemCrs crs = gdal_operations().read_dem_crs(terrain.dem.file);
+  if (!crs.present) {
+    throw InputError("geo", "\"dem\": the DEM '" + terrain.dem.file + "' has no CRS");
+  }
+  if (!crs.projected) {
     throw InputError("geo", "\"dem\": the DEM's CRS is not projected (metres); give an origin");
   }
-  char* wkt = nullptr;
-  crs->exportToWkt(&wkt);
-  geo.dem_crs = wkt ? wkt : "";
-  CPLFree(wkt);
+  geo.dem_crs = crs.wkt;
 }
 
 nlohmann::json geo_to_json(const GeoSpec& geo) {

@@ -1,8 +1,8 @@
 #include "sprout/geo_reference.hpp"
 
-#include <ogr_spatialref.h>
 #include <GeographicLib/LocalCartesian.hpp>
 
+#include "sprout/gdal_module.hpp"
 #include "sprout/input_error.hpp"
 
 namespace sprout {
@@ -23,39 +23,6 @@ class LocalCartesianFrame : public GeoFrame {
   GeographicLib::LocalCartesian frame_;
 };
 
-// Through the DEM's projected CRS to WGS 84 (OGR); z is already AMSL.
-class ProjectedFrame : public GeoFrame {
- public:
-  explicit ProjectedFrame(const std::string& wkt) {
-    if (source_.importFromWkt(wkt.c_str()) != OGRERR_NONE) {
-      throw InputError("geo", "the DEM's coordinate system cannot be read");
-    }
-    target_.SetWellKnownGeogCS("WGS84");
-    source_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    target_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // lon, lat
-    transform_.reset(OGRCreateCoordinateTransformation(&source_, &target_));
-    if (!transform_) {
-      throw InputError("geo", "the DEM's coordinate system cannot be converted to WGS 84");
-    }
-  }
-  GeoPoint to_geodetic(const Vec3& p) const override {
-    double x = p.x(), y = p.y();
-    if (!transform_->Transform(1, &x, &y)) {
-      throw InputError("geo", "a path point cannot be converted to latitude and longitude");
-    }
-    return {y, x, p.z()};
-  }
-
- private:
-  OGRSpatialReference source_, target_;
-  struct Destroy {
-    void operator()(OGRCoordinateTransformation* t) const {
-      OGRCoordinateTransformation::DestroyCT(t);
-    }
-  };
-  std::unique_ptr<OGRCoordinateTransformation, Destroy> transform_;
-};
-
 }  // namespace
 
 std::unique_ptr<GeoFrame> make_geo_frame(const GeoSpec& spec) {
@@ -63,7 +30,7 @@ std::unique_ptr<GeoFrame> make_geo_frame(const GeoSpec& spec) {
     case GeoSource::origin:
       return std::make_unique<LocalCartesianFrame>(spec.origin);
     case GeoSource::dem:
-      return std::make_unique<ProjectedFrame>(spec.dem_crs);
+      return gdal_operations().make_projected_frame(spec.dem_crs);
     case GeoSource::none:
       break;
   }

@@ -6,17 +6,17 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "dataset.hpp"
+#include "operations.hpp"
 #include "sprout/input_error.hpp"
 #include "sprout/terrain_sources.hpp"
 
-namespace sprout {
+namespace sprout::gdal {
 namespace {
 
 constexpr const char* kFileField = "terrain.file";
@@ -25,11 +25,6 @@ constexpr const char* kCellSizeField = "terrain.cell_size";
 constexpr double kMaxPixels = 100e6;
 // Band 1 is read; a file of thousands of bands is no DEM, and GDAL is slow to read it.
 constexpr double kMaxBands = 1000;
-
-void register_gdal_drivers() {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
-}
 
 // Keeps GDAL's own messages off stderr while it lives; the reader reports problems itself, with
 // GDAL's last message in the text. GDAL's handler stack is per thread, so this is thread-safe.
@@ -43,11 +38,6 @@ class QuietGdalErrors {
   QuietGdalErrors(const QuietGdalErrors&) = delete;
   QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
 };
-
-struct DatasetCloser {
-  void operator()(GDALDataset* dataset) const { GDALClose(dataset); }
-};
-using Dataset = std::unique_ptr<GDALDataset, DatasetCloser>;
 
 // The heights of band 1 in file order: row 0 is the first row stored in the file.
 struct Raster {
@@ -87,8 +77,7 @@ void require_nonempty_file(const std::string& file) {
 
 Dataset open_raster(const std::string& file) {
   // VERBOSE_ERROR makes GDAL say why it could not open the file, for gdal_reason().
-  Dataset dataset(
-      GDALDataset::Open(file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+  Dataset dataset = open_dataset(file, GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR);
   if (!dataset) fail(kFileField, quoted(file) + " is not a raster GDAL can read" + gdal_reason());
   if (dataset->GetRasterCount() < 1) fail(kFileField, quoted(file) + " has no raster band");
   return dataset;
@@ -246,7 +235,6 @@ HeightField place_by_georeference(GDALDataset& dataset, Raster raster, const std
 
 HeightField read_dem(const DemSpec& spec) {
   validate_file_order_placement(spec);
-  register_gdal_drivers();
   require_nonempty_file(spec.file);
   QuietGdalErrors quiet;
   Dataset dataset = open_raster(spec.file);
@@ -255,4 +243,4 @@ HeightField read_dem(const DemSpec& spec) {
   return place_by_georeference(*dataset, std::move(raster), spec.file);
 }
 
-}  // namespace sprout
+}  // namespace sprout::gdal

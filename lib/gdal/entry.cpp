@@ -1,0 +1,16 @@
+// The module's entry point: the table of its operations, found by dlsym in a shared build and
+// called directly in a static one (sprout/gdal_module.cpp).
+#include "operations.hpp"
+#include "sprout/gdal_module.hpp"
+#include "sprout/version.hpp"
+
+extern "C" __attribute__((visibility("default"))) const sprout::GdalOperations*
+sprout_gdal_operations() {
+  static const sprout::GdalOperations operations{
+      sprout::kVersion,
+      &sprout::gdal::read_dem,
+      &sprout::gdal::read_dem_crs,
+      &sprout::gdal::make_projected_frame,
+  };
+  return &operations;
+}
