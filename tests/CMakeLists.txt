@@ -71,6 +71,13 @@ foreach(fault wrong_version no_entry duplicate_term)
   add_dependencies(sprout_tests sprout_test_plugin_${fault})
 endforeach()
 add_dependencies(sprout_tests sprout_example_plugin)
+# The GDAL module, a library of its own in a shared build only: the suite that checks it is loaded
+# on first use only (test_gdal_module.cpp) reports itself skipped in a static one.
+if(TARGET sprout_gdal)
+  add_dependencies(sprout_tests sprout_gdal)
+  set_source_files_properties(test_gdal_module.cpp PROPERTIES COMPILE_DEFINITIONS
+    "SPROUT_GDAL_MODULE=\"$<TARGET_FILE:sprout_gdal>\";SPROUT_CORE_LIBRARY=\"$<TARGET_FILE:sprout_core>\"")
+endif()
 # Only the plugin suites need the paths (a definition on the whole target would rebuild them all).
 set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS
   "SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\";SPROUT_TEST_PLUGIN_DIR=\"$<TARGET_FILE_DIR:sprout_test_plugin_no_entry>\"")

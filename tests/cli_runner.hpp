@@ -52,11 +52,12 @@ struct Run {
   std::string out, err;
 };
 
-// Runs `sprout ARGS` with stdout and stderr captured in files of `dir`.
-inline Run run_sprout(const TempDir& dir, const std::string& args) {
+// Runs `sprout ARGS` with stdout and stderr captured in files of `dir`; `env` (shell words such
+// as "NAME=value") is set for that process only.
+inline Run run_sprout(const TempDir& dir, const std::string& args, const std::string& env = "") {
   const auto out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = quoted(SPROUT_CLI_PATH) + " " + args + " >" + quoted(out.string()) +
-                              " 2>" + quoted(err.string()) + " </dev/null";
+  const std::string command = env + " " + quoted(SPROUT_CLI_PATH) + " " + args + " >" +
+                              quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());
   Run r;
   // /bin/sh reports a child killed by signal N as exit code 128 + N.

@@ -1,7 +1,9 @@
 // A program built against the installed sprout package only: it evaluates the straight path of
-// the built-in scenario, plans with MSPGPP and NLopt, and checks what it gets.
+// the built-in scenario, plans with MSPGPP and NLopt, reads a DEM, and checks what it gets.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "sprout/objective.hpp"
 #include "sprout/path_io.hpp"
@@ -9,6 +11,7 @@
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
 #include "sprout/scenario_io.hpp"
+#include "sprout/terrain_sources.hpp"
 #include "sprout/version.hpp"
 
 int main() {
@@ -33,6 +36,14 @@ int main() {
   const double z = r.candidates.front().evaluation.total;
   std::printf("mspgpp + nlopt:LD_SLSQP: seed Z %.2f, refined Z %.2f\n", seed_z, z);
   if (!std::isfinite(z) || z > seed_z) return 1;
+
+  // A DEM is read by sprout's GDAL module, which a shared sprout loads from beside its core.
+  const auto grid = std::filesystem::temp_directory_path() / "sprout-consumer-grid.asc";
+  std::ofstream(grid) << "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2\n3 4\n";
+  const sprout::HeightField dem = sprout::read_dem({grid.string(), 10.0, 0, 0});
+  std::filesystem::remove(grid);
+  std::printf("a 2 x 2 DEM: height %.1f at its centre\n", dem.height(5, 5));
+  if (dem.height(5, 5) != 2.5) return 1;
   std::printf("consumer: OK\n");
   return 0;
 }

@@ -4,6 +4,7 @@ and SPROUT_CLI naming the sprout binary."""
 import json
 import os
 import subprocess
+import tempfile
 import threading
 import time
 import unittest
@@ -49,6 +50,21 @@ class ScenarioTest(unittest.TestCase):
         self.assertEqual(s.to_dict()["threats"][0]["center"], [400, 450, 300])
         self.assertGreater(s.ground(500, 400), 0)  # generated hills
         self.assertEqual(sprout.load_scenario("paper", samples=40).samples, 40)
+
+    def test_dem_scenario(self):
+        # The module loads sprout's GDAL module beside the core on first use, as the CLI does.
+        with tempfile.TemporaryDirectory() as folder:
+            with open(os.path.join(folder, "grid.asc"), "w") as grid:
+                grid.write("ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 500\n"
+                           "10 20 30\n40 50 60\n")
+            s = sprout.scenario_from_dict(
+                {"bounds": {"x": [250, 1250], "y": [250, 750], "z": [0, 400]},
+                 "start": [300, 300, 300], "target": [1200, 700, 300], "threats": [],
+                 "terrain": {"type": "dem", "file": "grid.asc"}}, base_dir=folder)
+        # Node centres at x = 250, 750, 1250 and y = 250 (the southern row, 40 50 60), 750.
+        self.assertAlmostEqual(s.ground(250, 250), 40)
+        self.assertAlmostEqual(s.ground(1250, 750), 30)
+        self.assertAlmostEqual(s.ground(500, 500), 30)  # bilinear: (10 + 20 + 40 + 50) / 4
 
     def test_bad_input_is_a_value_error_naming_the_field(self):
         with self.assertRaises(ValueError) as caught:
