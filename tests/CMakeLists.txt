@@ -74,9 +74,10 @@ add_dependencies(sprout_tests sprout_example_plugin)
 # The GDAL module, a library of its own in a shared build only: the suite that checks it is loaded
 # on first use only (test_gdal_module.cpp) reports itself skipped in a static one.
 if(TARGET sprout_gdal)
-  add_dependencies(sprout_tests sprout_gdal)
+  add_library(sprout_test_foreign_module MODULE plugins/foreign_module.cpp)
+  add_dependencies(sprout_tests sprout_gdal sprout_test_foreign_module)
   set_source_files_properties(test_gdal_module.cpp PROPERTIES COMPILE_DEFINITIONS
-    "SPROUT_GDAL_MODULE=\"$<TARGET_FILE:sprout_gdal>\";SPROUT_CORE_LIBRARY=\"$<TARGET_FILE:sprout_core>\"")
+    "SPROUT_GDAL_MODULE=\"$<TARGET_FILE:sprout_gdal>\";SPROUT_CORE_LIBRARY=\"$<TARGET_FILE:sprout_core>\";SPROUT_FOREIGN_MODULE=\"$<TARGET_FILE:sprout_test_foreign_module>\"")
 endif()
 # Only the plugin suites need the paths (a definition on the whole target would rebuild them all).
 set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS

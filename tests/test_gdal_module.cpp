@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "sprout/version.hpp"
 
 using namespace sprout::test;
 
@@ -19,10 +20,12 @@ namespace {
 constexpr bool kShared = true;
 constexpr const char* kModule = SPROUT_GDAL_MODULE;
 constexpr const char* kCore = SPROUT_CORE_LIBRARY;
+constexpr const char* kForeignModule = SPROUT_FOREIGN_MODULE;  // of "sprout 0.0.0"
 #else
 constexpr bool kShared = false;  // a static build: the module is linked into the core
 constexpr const char* kModule = "";
 constexpr const char* kCore = "";
+constexpr const char* kForeignModule = "";
 #endif
 
 #define SPROUT_SKIP_WITHOUT_MODULE()                                        \
@@ -119,9 +122,28 @@ TEST_CASE("gdal module: a core without it beside says which file is missing") {
   CHECK(r.exited);
   CHECK(r.code == 3);
   const std::string missing = (lonely / std::filesystem::path(kModule).filename()).string();
-  CHECK(contains(r.err, "the GDAL module '" + missing + "', cannot be loaded: "));
+  CHECK(contains(r.err, "DEM support (GDAL), the module '" + missing + "', cannot be loaded: "));
   CHECK(contains(r.err, "No such file or directory"));  // dlerror()'s own words
 
   // Generated terrain needs no module, so the same copy validates it.
   CHECK(run_sprout(dir, "validate paper", "LD_LIBRARY_PATH=" + quoted(lonely.string())).code == 0);
+}
+
+TEST_CASE("gdal module: one of another sprout version is refused") {
+  SPROUT_SKIP_WITHOUT_MODULE();
+  TempDir dir;
+  const auto scenario = write_dem_scenario(dir);
+  const auto mixed = dir.file("lib");
+  std::filesystem::create_directories(mixed);
+  std::filesystem::copy_file(kCore, mixed / std::filesystem::path(kCore).filename());
+  const auto module = mixed / std::filesystem::path(kModule).filename();
+  std::filesystem::copy_file(kForeignModule, module);
+  const Run r = run_sprout(dir, "validate " + quoted(scenario.string()),
+                           "LD_LIBRARY_PATH=" + quoted(mixed.string()));
+  CAPTURE(r.err);
+  CHECK(r.exited);
+  CHECK(r.code == 3);
+  CHECK(contains(r.err, "the module '" + module.string() +
+                            "', cannot be loaded: it belongs to sprout 0.0.0, this is sprout " +
+                            sprout::kVersion));
 }

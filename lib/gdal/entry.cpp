@@ -2,12 +2,15 @@
 // called directly in a static one (sprout/gdal_module.cpp).
 #include "operations.hpp"
 #include "sprout/gdal_module.hpp"
-#include "sprout/version.hpp"
+#include "sprout/module_loader.hpp"
+
+#ifndef SPROUT_GDAL_LINKED
+SPROUT_MODULE_VERSION();
+#endif
 
 extern "C" __attribute__((visibility("default"))) const sprout::GdalOperations*
 sprout_gdal_operations() {
   static const sprout::GdalOperations operations{
-      sprout::kVersion,
       &sprout::gdal::read_dem,
       &sprout::gdal::read_dem_crs,
       &sprout::gdal::make_projected_frame,

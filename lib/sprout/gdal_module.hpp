@@ -23,7 +23,6 @@ struct DemCrs {
 // What the module does, reached as function pointers so that the core never names a symbol of
 // the module (which a shared core could not link).
 struct GdalOperations {
-  const char* sprout_version;  // kVersion of the sprout the module was built with
   // read_dem of terrain_sources.hpp; throws InputError.
   HeightField (*read_dem)(const DemSpec& spec);
   // The DEM's CRS; present is false when the file cannot be opened or declares none.
@@ -34,7 +33,7 @@ struct GdalOperations {
 
 // The module's operations, loaded on the first call (thread-safe; the module stays loaded).
 // Throws std::runtime_error naming the module's file and the loader's reason when it is missing
-// or unusable: an installation problem, not bad input.
+// or unusable (module_loader.hpp): an installation problem, not bad input.
 const GdalOperations& gdal_operations();
 
 }  // namespace sprout
