@@ -2,8 +2,13 @@
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
 target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine CLI11::CLI11 sprout_warnings)
-if(TARGET sprout::pagmo)
-  target_link_libraries(sprout PRIVATE sprout::pagmo)  # pagmo:* seeders, `sprout pareto`
+# pagmo:* seeders, `sprout pareto` (pagmo_loader.hpp). Shared: loaded on first use, not linked.
+if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)
+  add_dependencies(sprout sprout_pagmo)
+  target_compile_definitions(sprout PRIVATE SPROUT_HAVE_PAGMO
+                             SPROUT_PAGMO_MODULE_FILE="$<TARGET_FILE_NAME:sprout_pagmo>")
+elseif(TARGET sprout::pagmo)
+  target_link_libraries(sprout PRIVATE sprout::pagmo)
 endif()
 if(TARGET sprout_gdal)
   add_dependencies(sprout sprout_gdal)  # loaded, not linked, to read a DEM (lib/gdal/)

@@ -76,7 +76,6 @@ int run(const BenchOptions& o) {
   if (o.threads > kMaxRefineThreads) {
     throw InputError("--threads", "must be between 0 (one per core) and 256");
   }
-  const SeederRegistry registry = seeder_registry(o.plugins);
   BenchConfig config;
   config.objective = [&o](std::shared_ptr<const Scenario> s) {
     return objective_with_plugins(std::move(s), o.plugins);
@@ -84,6 +83,7 @@ int run(const BenchOptions& o) {
   // By default sprout's own seeders; pagmo's and plugins' are named (pagmo:cmaes, ...).
   config.seeders = o.seeders.empty() ? builtin_seeder_registry().names() : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
+  const SeederRegistry registry = seeder_registry(o.plugins, config.seeders);
   std::vector<OptionValues> options;
   for (const auto& name : config.seeders) options.push_back(registry.default_options(name));
   apply_settings(o.settings, config.seeders, options);

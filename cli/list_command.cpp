@@ -122,7 +122,7 @@ Command add_list_command(CLI::App& app) {
   command->add_flag("--json", *json, "Print as JSON");
   add_plugin_option(*command, *plugins);
   return {command, [json, plugins] {
-            const SeederRegistry seeders = seeder_registry(*plugins);
+            const SeederRegistry seeders = all_seeders(*plugins);
             const RefinerRegistry refiners = builtin_refiner_registry();
             if (*json) {
               emit_json({{"seeders", registry_json(seeders)},

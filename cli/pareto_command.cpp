@@ -15,8 +15,7 @@
 #include "sprout/input_error.hpp"
 #include "sprout/scenario_io.hpp"
 #ifdef SPROUT_HAVE_PAGMO
-#include "pagmo/pareto_front.hpp"
-#include "pagmo/pareto_report.hpp"
+#include "pagmo_loader.hpp"
 #endif
 
 namespace sprout::cli {
@@ -89,19 +88,20 @@ std::vector<double> parse_weights(const std::string& text, const std::vector<dou
 
 int run_pareto(const ParetoOptions& o) {
   check_options(o);
+  const pagmo_plugin::PagmoOperations& pagmo = pagmo_operations();
   pagmo_plugin::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
                                       o.uniform_init};
-  pagmo_plugin::check_pareto_request(request);
+  pagmo.check_pareto_request(request);
   auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
   const Problem problem{std::make_shared<const Objective>(scenario), {o.control_points, o.degree}};
   std::vector<double> scenario_weights;
   for (const auto& t : problem.objective->terms()) scenario_weights.push_back(t.weight);
   const std::vector<double> weights = parse_weights(o.weights, scenario_weights);
 
-  const pagmo_plugin::ParetoResult result = pagmo_plugin::pareto_front(problem, request);
+  const pagmo_plugin::ParetoResult result = pagmo.pareto_front(problem, request);
 
   // Every file is rendered before the first is written; each is written whole or not at all.
-  nlohmann::json doc = pagmo_plugin::pareto_json(result, weights);
+  nlohmann::json doc = pagmo.pareto_json(result, weights);
   doc["scenario"] = scenario->name;
   doc["algorithm"] = o.algorithm;
   doc["seed"] = o.seed;
@@ -109,15 +109,15 @@ int run_pareto(const ParetoOptions& o) {
   doc["status"] = result.front.empty() ? "no feasible member" : "front";
   std::vector<std::pair<std::string, std::string>> files = {
       {"front.json", doc.dump(1) + "\n"},
-      {"front.csv", pagmo_plugin::pareto_members_csv(result, weights)},
-      {"front-paths.csv", pagmo_plugin::pareto_paths_csv(result)},
+      {"front.csv", pagmo.pareto_members_csv(result, weights)},
+      {"front-paths.csv", pagmo.pareto_paths_csv(result)},
   };
   if (!result.front.empty()) {
     const std::string title = o.algorithm + " front on '" + scenario->name + "' (" +
                               std::to_string(result.front.size()) + " members)";
-    files.emplace_back("pareto.svg", pagmo_plugin::pareto_scatter_svg(result, weights, title));
+    files.emplace_back("pareto.svg", pagmo.pareto_scatter_svg(result, weights, title));
     files.emplace_back("front-top-view.svg",
-                       pagmo_plugin::pareto_top_view_svg(result, weights, *scenario));
+                       pagmo.pareto_top_view_svg(result, weights, *scenario));
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
@@ -135,7 +135,7 @@ int run_pareto(const ParetoOptions& o) {
                   static_cast<unsigned long long>(o.seed), result.population, result.evaluations,
                   result.seconds, o.out.c_str());
   } else {
-    const auto& best = result.front[pagmo_plugin::weighted_optimum(result, weights)];
+    const auto& best = result.front[pagmo.weighted_optimum(result, weights)];
     double weighted = 0;
     std::ostringstream b;
     for (std::size_t k = 0; k < weights.size(); ++k) {

@@ -150,7 +150,7 @@ std::string plan_figure(const Scenario& s, const PlanResult& r, const std::strin
 
 int run_plan(const PlanOptions& o) {
   check_ranges(o);
-  const SeederRegistry registry = seeder_registry(o.overrides.plugins);
+  const SeederRegistry registry = seeder_registry(o.overrides.plugins, {o.seeder});
   const RefinerRegistry refiners = builtin_refiner_registry();
   OptionValues options = registry.default_options(o.seeder);
   const bool refining = o.refine != "none";

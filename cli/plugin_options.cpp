@@ -1,5 +1,8 @@
 #include "plugin_options.hpp"
 
+#include <algorithm>
+
+#include "builtin_seeders.hpp"
 #include "seeder_setup.hpp"
 
 namespace sprout::cli {
@@ -17,10 +20,27 @@ const PluginSet& load_plugins(const std::vector<std::string>& files) {
   return plugins;
 }
 
-SeederRegistry seeder_registry(const std::vector<std::string>& plugins) {
-  SeederRegistry registry = cli_seeder_registry();  // built-in, and pagmo:* when built with it
+namespace {
+
+SeederRegistry registry_with(bool pagmo, const std::vector<std::string>& plugins) {
+  SeederRegistry registry = cli_seeder_registry(pagmo);
   load_plugins(plugins).add_seeders_to(registry);
   return registry;
+}
+
+}  // namespace
+
+SeederRegistry seeder_registry(const std::vector<std::string>& plugins,
+                               const std::vector<std::string>& named) {
+  const std::vector<std::string> builtin = builtin_seeder_registry().names();
+  const bool all_builtin = std::all_of(named.begin(), named.end(), [&](const std::string& name) {
+    return std::find(builtin.begin(), builtin.end(), name) != builtin.end();
+  });
+  return registry_with(!all_builtin, plugins);
+}
+
+SeederRegistry all_seeders(const std::vector<std::string>& plugins) {
+  return registry_with(true, plugins);
 }
 
 std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,

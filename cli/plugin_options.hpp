@@ -20,8 +20,12 @@ void add_plugin_option(CLI::App& command, std::vector<std::string>& files);
 // for). Throws InputError("--plugin", ...) for a file that cannot be loaded.
 const PluginSet& load_plugins(const std::vector<std::string>& files);
 
-// The built-in seeders, then those of the plugins.
-SeederRegistry seeder_registry(const std::vector<std::string>& plugins);
+// The built-in seeders, pagmo's, then those of the plugins. pagmo's are left out (and pagmo is
+// not loaded) when every one of `named`, the seeders the command will use, is built in; an
+// unknown name still gets them, for the message's suggestions. all_seeders: pagmo's always.
+SeederRegistry seeder_registry(const std::vector<std::string>& plugins,
+                               const std::vector<std::string>& named);
+SeederRegistry all_seeders(const std::vector<std::string>& plugins);
 
 // The scenario's objective (Z1..Z4 with its weights) plus the plugins' cost terms.
 std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,

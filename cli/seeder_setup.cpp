@@ -2,15 +2,15 @@
 
 #include "builtin_seeders.hpp"
 #ifdef SPROUT_HAVE_PAGMO
-#include "pagmo/pagmo_seeders.hpp"
+#include "pagmo_loader.hpp"
 #endif
 
 namespace sprout::cli {
 
-SeederRegistry cli_seeder_registry() {
+SeederRegistry cli_seeder_registry([[maybe_unused]] bool with_pagmo) {
   SeederRegistry registry = builtin_seeder_registry();
 #ifdef SPROUT_HAVE_PAGMO
-  pagmo_plugin::register_pagmo_seeders(registry);
+  if (with_pagmo) pagmo_operations().register_pagmo_seeders(registry);
 #endif
   return registry;
 }

@@ -5,6 +5,8 @@
 
 namespace sprout::cli {
 
-SeederRegistry cli_seeder_registry();
+// with_pagmo: pagmo's too, loading sprout::pagmo (pagmo_loader.hpp), which costs start-up time
+// that a command using sprout's own seeders need not pay.
+SeederRegistry cli_seeder_registry(bool with_pagmo);
 
 }  // namespace sprout::cli

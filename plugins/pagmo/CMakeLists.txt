@@ -15,9 +15,18 @@ add_library(sprout_pagmo ${SPROUT_PAGMO_SOURCES})
 add_library(sprout::pagmo ALIAS sprout_pagmo)
 set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_INDEPENDENT_CODE ON
                       INSTALL_RPATH "$ORIGIN")
-# The installed `sprout` command links it, so it is installed beside the other libraries; it is
+# The installed `sprout` command uses it, so it is installed beside the other libraries; it is
 # not (yet) part of the exported package (docs/embedding.md lists sprout::core/plugins/refine).
 install(TARGETS sprout_pagmo LIBRARY)
+if(BUILD_SHARED_LIBS)
+  # A shared `sprout` command does not link it: it loads it on first use (cli/pagmo_loader.cpp),
+  # as a sprout module, from the folder of libsprout_core (sprout/module_loader.hpp).
+  set_target_properties(sprout_pagmo PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                        $<TARGET_FILE_DIR:sprout_core>)
+else()
+  # Static: linked wherever it is used, and called directly.
+  target_compile_definitions(sprout_pagmo PUBLIC SPROUT_PAGMO_LINKED)
+endif()
 # Its headers are included as "pagmo/<file>.hpp" through sprout::plugins' include directory
 # (plugins/), like the other seeders'. That directory is searched before pagmo's own
 # <pagmo/...>, so no file here may share a name with one of pagmo's headers (problem.hpp,
