@@ -39,6 +39,15 @@ if(NOT last_output MATCHES "\"level_flight\": [0-9]")
   message(FATAL_ERROR "the installed sprout did not use the consumer's plugin:\n${last_output}")
 endif()
 message(STATUS "the installed sprout loaded the consumer's plugin (level_flight)")
+# With pagmo, the installed command loads sprout::pagmo at run time from beside its core.
+file(GLOB pagmo_module ${prefix}/lib*/libsprout_pagmo*)
+if(pagmo_module)
+  run(${prefix}/bin/sprout list)
+  if(NOT last_output MATCHES "pagmo:cmaes")
+    message(FATAL_ERROR "the installed sprout did not load sprout::pagmo:\n${last_output}")
+  endif()
+  message(STATUS "the installed sprout loaded sprout::pagmo (pagmo:* seeders listed)")
+endif()
 
 # The installed Python module imports from the prefix (its run path finds the libraries there).
 file(GLOB modules ${prefix}/lib*/python*/site-packages/sprout*.so)

@@ -11,6 +11,12 @@ target_compile_definitions(sprout_pagmo_tests PRIVATE
   SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
 add_dependencies(sprout_pagmo_tests sprout)
+# Where the shared `sprout` loads sprout::pagmo from (test_pagmo_loading.cpp); a static build links
+# it into the command, and those checks report themselves skipped.
+if(BUILD_SHARED_LIBS)
+  set_source_files_properties(test_pagmo_loading.cpp PROPERTIES COMPILE_DEFINITIONS
+    "SPROUT_PAGMO_MODULE=\"$<TARGET_FILE:sprout_pagmo>\"")
+endif()
 doctest_discover_tests(sprout_pagmo_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
