@@ -4,9 +4,7 @@
 #include "sprout/gdal_module.hpp"
 #include "sprout/module_loader.hpp"
 
-#ifndef SPROUT_GDAL_LINKED
-SPROUT_MODULE_VERSION();
-#endif
+SPROUT_MODULE_VERSION(sprout_gdal_operations);
 
 extern "C" __attribute__((visibility("default"))) const sprout::GdalOperations*
 sprout_gdal_operations() {

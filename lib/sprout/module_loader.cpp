@@ -39,7 +39,7 @@ void* module_symbol(const std::string& file_name, const char* symbol, const std:
     fail(error ? error : "unknown error");
   }
   const auto* version =
-      static_cast<const char* const*>(dlsym(handle, SPROUT_MODULE_VERSION_SYMBOL));
+      static_cast<const char* const*>(dlsym(handle, (std::string(symbol) + "_version").c_str()));
   const std::string built_for = version && *version ? *version : "(unknown)";
   if (built_for != kVersion) {
     fail("it belongs to sprout " + built_for + ", this is sprout " + kVersion);

@@ -17,9 +17,10 @@ void* module_symbol(const std::string& file_name, const char* symbol, const std:
 
 }  // namespace sprout
 
-// Every module defines its version with SPROUT_MODULE_VERSION(); module_symbol refuses a module
-// whose version is not the core's, since the two pass C++ types to each other.
-#define SPROUT_MODULE_VERSION_SYMBOL "sprout_module_version"
-#define SPROUT_MODULE_VERSION()                                                               \
-  extern "C" __attribute__((visibility("default"))) const char* const sprout_module_version = \
+// Every module defines its version with SPROUT_MODULE_VERSION(entry), entry being the symbol the
+// host looks up: `<entry>_version`, a name of its own, since two modules may share a process.
+// module_symbol refuses a module whose version is not the core's, since the two pass C++ types to
+// each other.
+#define SPROUT_MODULE_VERSION(entry)                                                    \
+  extern "C" __attribute__((visibility("default"))) const char* const entry##_version = \
       ::sprout::kVersion

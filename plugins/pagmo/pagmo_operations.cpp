@@ -4,11 +4,7 @@
 #include "pagmo/pareto_report.hpp"
 #include "sprout/module_loader.hpp"
 
-// Only a shared library is loaded as a module; a static one is linked, and has no version symbol
-// to clash with another module's.
-#ifndef SPROUT_PAGMO_LINKED
-SPROUT_MODULE_VERSION();
-#endif
+SPROUT_MODULE_VERSION(sprout_pagmo_operations);
 
 extern "C" __attribute__((visibility("default"))) const sprout::pagmo_plugin::PagmoOperations*
 sprout_pagmo_operations() {
