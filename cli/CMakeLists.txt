@@ -1,10 +1,12 @@
 # The `sprout` command: argument parsing and output only; the algorithms live in the libraries.
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
-target_link_libraries(sprout PRIVATE sprout::core sprout::plugins sprout::refine CLI11::CLI11 sprout_warnings)
+target_link_libraries(sprout PRIVATE sprout::sprout CLI11::CLI11 sprout_warnings)
 # pagmo:* seeders, `sprout pareto` (pagmo_loader.hpp). Shared: loaded on first use, not linked.
 if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)
   add_dependencies(sprout sprout_pagmo)
+  # Its headers only: the table of the module's entry points (sprout/pagmo/pagmo_operations.hpp).
+  target_include_directories(sprout PRIVATE ${PROJECT_SOURCE_DIR}/plugins/pagmo/include)
   target_compile_definitions(sprout PRIVATE SPROUT_HAVE_PAGMO
                              SPROUT_PAGMO_MODULE_FILE="$<TARGET_FILE_NAME:sprout_pagmo>")
 elseif(TARGET sprout::pagmo)

@@ -6,14 +6,14 @@
 #include <set>
 #include <sstream>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
-#include "sprout/bench_report.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/bench/bench_report.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
 namespace sprout::cli {
 namespace {

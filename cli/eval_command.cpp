@@ -7,11 +7,11 @@
 #include "path_exports.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
-#include "sprout/evaluation_json.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/plan_figure.hpp"
-#include "sprout/route.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/figures/plan_figure.hpp"
+#include "sprout/io/evaluation_json.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/path/route.hpp"
 
 namespace sprout::cli {
 namespace {

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::cli {
 

@@ -5,12 +5,12 @@
 #include <iostream>
 #include <sstream>
 
-#include "builtin_refiners.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
 namespace sprout::cli {
 namespace {

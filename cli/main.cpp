@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/version.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/base/version.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <set>
 
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::cli {
 namespace {

@@ -4,7 +4,7 @@
 #ifndef SPROUT_PAGMO_LINKED
 #include <bit>
 
-#include "sprout/module_loader.hpp"
+#include "sprout/base/module_loader.hpp"
 #endif
 
 namespace sprout::cli {

@@ -12,8 +12,8 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/scenario_io.hpp"
 #ifdef SPROUT_HAVE_PAGMO
 #include "pagmo_loader.hpp"
 #endif
@@ -116,8 +116,7 @@ int run_pareto(const ParetoOptions& o) {
     const std::string title = o.algorithm + " front on '" + scenario->name + "' (" +
                               std::to_string(result.front.size()) + " members)";
     files.emplace_back("pareto.svg", pagmo.pareto_scatter_svg(result, weights, title));
-    files.emplace_back("front-top-view.svg",
-                       pagmo.pareto_top_view_svg(result, weights, *scenario));
+    files.emplace_back("front-top-view.svg", pagmo.pareto_top_view_svg(result, weights, *scenario));
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);

@@ -3,10 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sprout/input_error.hpp"
-#include "sprout/mission.hpp"
-#include "sprout/mission_formats.hpp"
-#include "sprout/path_thinning.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/mission/geo_frame.hpp"
+#include "sprout/mission/mission.hpp"
+#include "sprout/mission/mission_formats.hpp"
+#include "sprout/mission/path_thinning.hpp"
 
 namespace sprout::cli {
 namespace {

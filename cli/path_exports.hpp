@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "output.hpp"
-#include "sprout/scenario.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace sprout::cli {
 

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <limits>
 
-#include "builtin_refiners.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "path_exports.hpp"
@@ -12,10 +11,11 @@
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "seeder_setup.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/plan_figure.hpp"
-#include "sprout/plan_json.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/figures/plan_figure.hpp"
+#include "sprout/pipeline/planner.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
+#include "sprout/report/plan_json.hpp"
 
 namespace sprout::cli {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "builtin_seeders.hpp"
 #include "seeder_setup.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 namespace sprout::cli {
 

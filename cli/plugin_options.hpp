@@ -1,16 +1,16 @@
 #pragma once
 // --plugin FILE (repeatable) for plan, eval, bench and list: shared libraries that add cost terms
-// and seeders (sprout/plugin.hpp). Each command builds its seeder registry and objective through
-// these helpers, so that a plugin's terms and seeders appear wherever the built-in ones do.
+// and seeders (sprout/extension/plugin.hpp). Each command builds its seeder registry and objective
+// through these helpers, so that a plugin's terms and seeders appear wherever the built-in ones do.
 #include <CLI/CLI.hpp>
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "sprout/objective.hpp"
-#include "sprout/plugin_set.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/extension/plugin_set.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 namespace sprout::cli {
 

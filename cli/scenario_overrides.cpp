@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "plugin_options.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/scenario_io.hpp"
 
 namespace sprout::cli {
 namespace {

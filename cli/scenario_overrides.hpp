@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sprout/objective.hpp"
+#include "sprout/objective/objective.hpp"
 
 namespace sprout::cli {
 

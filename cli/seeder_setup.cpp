@@ -1,6 +1,6 @@
 #include "seeder_setup.hpp"
 
-#include "builtin_seeders.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 #ifdef SPROUT_HAVE_PAGMO
 #include "pagmo_loader.hpp"
 #endif

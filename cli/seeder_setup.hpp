@@ -1,7 +1,7 @@
 #pragma once
 // The seeders the command line offers: sprout's own, and pagmo's (`pagmo:*`) when sprout is built
 // with pagmo2 (SPROUT_HAVE_PAGMO).
-#include "sprout/seeder_registry.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 namespace sprout::cli {
 

@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
 
 namespace sprout::cli {
 namespace {

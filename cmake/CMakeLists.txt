@@ -1,6 +1,7 @@
-# The installed CMake package: find_package(sprout) gives sprout::core, sprout::plugins and
-# sprout::refine (docs/embedding.md). Each library's CMakeLists installs its target and headers
-# into the export set sproutTargets; this folder writes the set and the config around it.
+# The installed CMake package: find_package(sprout) gives sprout::sprout and its parts, sprout::core,
+# ::io, ::pipeline, ::mission, ::figures, ::bench, ::plugins and ::refine (docs/embedding.md).
+# Each library's CMakeLists installs its target and headers into the export set sproutTargets;
+# this folder writes the set and the config around it.
 include(CMakePackageConfigHelpers)
 set(SPROUT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sprout)
 install(EXPORT sproutTargets NAMESPACE sprout:: DESTINATION ${SPROUT_CMAKE_DIR})

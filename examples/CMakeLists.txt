@@ -4,15 +4,13 @@
 set(SPROUT_EXAMPLES evaluate_path custom_cost_term own_optimizer custom_seeder)
 foreach(example ${SPROUT_EXAMPLES})
   add_executable(example_${example} ${example}.cpp)
-  target_link_libraries(example_${example} PRIVATE sprout::core sprout_warnings)
+  target_link_libraries(example_${example} PRIVATE sprout::sprout sprout_warnings)
 endforeach()
-target_link_libraries(example_custom_cost_term PRIVATE sprout::plugins sprout::refine)
-target_link_libraries(example_own_optimizer PRIVATE sprout::plugins NLopt::nlopt_cxx)
-target_link_libraries(example_custom_seeder PRIVATE sprout::plugins sprout::refine)
+target_link_libraries(example_own_optimizer PRIVATE NLopt::nlopt_cxx)
 
 # The plugin: the climb-energy term and the detour seeder, for `sprout plan --plugin FILE`.
 add_library(sprout_example_plugin MODULE example_plugin.cpp)
-target_link_libraries(sprout_example_plugin PRIVATE sprout::core sprout_warnings)
+target_link_libraries(sprout_example_plugin PRIVATE sprout::pipeline sprout_warnings)
 
 if(SPROUT_BUILD_TESTS)
   foreach(example ${SPROUT_EXAMPLES})

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sprout/cost_term.hpp"
+#include "sprout/objective/cost_term.hpp"
 
 class ClimbEnergy final : public sprout::CostTerm {
  public:

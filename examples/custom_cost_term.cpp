@@ -6,14 +6,14 @@
 #include <cstdio>
 #include <memory>
 
-#include "sprout/bspline.hpp"
-#include "sprout/cost_term.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/gradient_check.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/cost_term.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/objective/gradient_check.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
-#include "sprout/scenario_io.hpp"
 
 // A soft altitude preference: the mean over the waypoints of ((z - cruise) / 10 m)^2. It is smooth
 // already, so its surrogate is its value; the surrogate ADDS its gradient into grad, as every

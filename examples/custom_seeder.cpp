@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "detour_seeder.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
-#include "sprout/scenario_io.hpp"
 
 int main() {
   // sprout's seeders and the user's in one registry: a name picks either.

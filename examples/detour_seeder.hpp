@@ -10,9 +10,9 @@
 #include <memory>
 #include <numbers>
 
-#include "sprout/rng.hpp"
-#include "sprout/seed_recorder.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 class DetourSeeder final : public sprout::Seeder {
  public:

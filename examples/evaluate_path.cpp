@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "sprout/bspline.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/path/bspline.hpp"
 
 namespace {
 

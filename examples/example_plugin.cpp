@@ -5,7 +5,7 @@
 
 #include "climb_energy.hpp"
 #include "detour_seeder.hpp"
-#include "sprout/plugin.hpp"
+#include "sprout/extension/plugin.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <memory>
 #include <vector>
 
-#include "sprout/flat_objective.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/flat_objective.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
-#include "sprout/scenario_io.hpp"
 
 namespace {
 

@@ -13,10 +13,10 @@
 #include <iostream>
 #include <memory>
 
-#include "pagmo/mspgpp_algorithm.hpp"
-#include "pagmo/path_problem.hpp"
-#include "pagmo/refine_algorithm.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/pagmo/mspgpp_algorithm.hpp"
+#include "sprout/pagmo/path_problem.hpp"
+#include "sprout/pagmo/refine_algorithm.hpp"
 
 using sprout::pagmo_plugin::MspgppAlgorithm;
 using sprout::pagmo_plugin::PathProblem;

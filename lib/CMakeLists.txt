@@ -1,33 +1,67 @@
-# The core: scenario, terrain, threats, paths, B-splines, cost terms, objective.
-file(GLOB SPROUT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/*.cpp)
-add_library(sprout_core ${SPROUT_CORE_SOURCES})
-add_library(sprout::core ALIAS sprout_core)
-set_target_properties(sprout_core PROPERTIES OUTPUT_NAME sprout_core EXPORT_NAME core
-                      POSITION_INDEPENDENT_CODE ON INSTALL_RPATH "$ORIGIN")
-target_include_directories(sprout_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# GeographicLib places the local frame on the Earth for mission files (geo_reference.cpp).
+# The library, one folder per stage of the pipeline (docs/architecture.md). A stage includes only
+# the stages below it; tests/test_architecture.cpp reads the includes and holds every file to that.
+#
+#   sprout::core      base/, scenario/, path/, objective/: the model and the objective; Eigen only
+#   sprout::io        io/: scenario and path files, evaluations as JSON (nlohmann_json)
+#   sprout::pipeline  pipeline/, extension/, report/: seed -> refine -> accept, plugins, reports
+#   sprout::mission   mission/: ground-station files (GeographicLib)
+#   sprout::figures   figures/: SVG figures
+#   sprout::bench     bench/: the benchmark harness and its report
 find_package(PkgConfig REQUIRED)
-# GLOBAL: the fuzzers' own copy of the core (tests/fuzz/) links it too.
-pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)
-# Threads: refinement runs candidates on a pool of std::threads (refiner.cpp).
 find_package(Threads REQUIRED)
-# ${CMAKE_DL_LIBS}: dlopen for plugins (plugin_set.cpp) and the GDAL module (gdal_module.cpp).
-target_link_libraries(sprout_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::GEOGRAPHICLIB Threads::Threads ${CMAKE_DL_LIBS}
-          $<BUILD_INTERFACE:sprout_warnings>)
-# GDAL is called from the GDAL module only (gdal/, sprout/gdal_module.hpp).
-add_subdirectory(gdal)
 
 # kVersion is what a plugin is checked against; it must be the project's version.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/version.hpp SPROUT_VERSION_LINE REGEX "kVersion")
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/base/version.hpp SPROUT_VERSION_LINE
+     REGEX "kVersion")
 if(NOT SPROUT_VERSION_LINE MATCHES "\"${PROJECT_VERSION}\"")
-  message(FATAL_ERROR "lib/sprout/version.hpp (${SPROUT_VERSION_LINE}) does not say "
+  message(FATAL_ERROR "lib/sprout/base/version.hpp (${SPROUT_VERSION_LINE}) does not say "
                       "${PROJECT_VERSION}, the version in CMakeLists.txt")
 endif()
 
-install(TARGETS sprout_core EXPORT sproutTargets)
-# Every core header is public: none includes GDAL, GeographicLib, NLopt or Ipopt.
-install(DIRECTORY sprout/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sprout FILES_MATCHING
-        PATTERN "*.hpp")
+# sprout_stage_library(<name> STAGES <folder>...): the library sprout::<name> built from those
+# stage folders, with their headers installed as include/sprout/<folder>/.
+function(sprout_stage_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "STAGES")
+  set(sources)
+  foreach(stage ${arg_STAGES})
+    file(GLOB stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sprout/${stage}/*.cpp)
+    list(APPEND sources ${stage_sources})
+    install(DIRECTORY sprout/${stage}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sprout/${stage}
+            FILES_MATCHING PATTERN "*.hpp")
+  endforeach()
+  add_library(sprout_${name} ${sources})
+  add_library(sprout::${name} ALIAS sprout_${name})
+  set_target_properties(sprout_${name} PROPERTIES OUTPUT_NAME sprout_${name} EXPORT_NAME ${name}
+                        POSITION_INDEPENDENT_CODE ON INSTALL_RPATH "$ORIGIN")
+  target_include_directories(sprout_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(sprout_${name} PRIVATE $<BUILD_INTERFACE:sprout_warnings>)
+  install(TARGETS sprout_${name} EXPORT sproutTargets)
+endfunction()
+
+# Threads: parallel_for's pool. ${CMAKE_DL_LIBS}: dlopen of the GDAL module and of plugins
+# (base/module_loader.cpp); both are part of the C library on Debian 12.
+sprout_stage_library(core STAGES base scenario path objective)
+target_link_libraries(sprout_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+
+sprout_stage_library(io STAGES io)
+target_link_libraries(sprout_io PUBLIC sprout::core nlohmann_json::nlohmann_json)
+
+sprout_stage_library(pipeline STAGES pipeline extension report)
+target_link_libraries(sprout_pipeline PUBLIC sprout::io PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+
+# GeographicLib places the local frame on the Earth for mission files (mission/geo_frame.cpp).
+# GLOBAL: the fuzzers' own copy of the libraries (tests/fuzz/) links it too.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET GLOBAL geographiclib)
+sprout_stage_library(mission STAGES mission)
+target_link_libraries(sprout_mission PUBLIC sprout::core nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::GEOGRAPHICLIB)
+
+sprout_stage_library(figures STAGES figures)
+target_link_libraries(sprout_figures PUBLIC sprout::core)
+
+sprout_stage_library(bench STAGES bench)
+target_link_libraries(sprout_bench PUBLIC sprout::pipeline sprout::figures)
+
+# GDAL is called from the GDAL module only (gdal/, sprout/scenario/gdal_module.hpp).
+add_subdirectory(gdal)

@@ -1,4 +1,4 @@
-#include "builtin_seeders.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 #include "gwo/gwo_seeder.hpp"
 #include "plant_growth/plant_growth_seeder.hpp"

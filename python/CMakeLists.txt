@@ -17,8 +17,7 @@ file(GLOB SPROUT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 pybind11_add_module(sprout_python MODULE NO_EXTRAS ${SPROUT_PYTHON_SOURCES})
 set_target_properties(sprout_python PROPERTIES OUTPUT_NAME sprout
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(sprout_python PRIVATE sprout::core sprout::plugins sprout::refine
-                      sprout_warnings)
+target_link_libraries(sprout_python PRIVATE sprout::sprout sprout_warnings)
 # Where tests find the module (PYTHONPATH) and the interpreter that can import it.
 set(SPROUT_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(SPROUT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)

@@ -6,8 +6,8 @@
 
 #include <memory>
 
-#include "sprout/objective.hpp"
-#include "sprout/plugin_set.hpp"
+#include "sprout/extension/plugin_set.hpp"
+#include "sprout/objective/objective.hpp"
 
 namespace sprout::python {
 

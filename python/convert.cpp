@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::python {
 namespace {

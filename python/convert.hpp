@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "sprout/types.hpp"
+#include "sprout/base/types.hpp"
 
 namespace sprout::python {
 

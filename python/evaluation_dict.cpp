@@ -1,7 +1,7 @@
 #include "evaluation_dict.hpp"
 
 #include "convert.hpp"
-#include "sprout/evaluation_json.hpp"
+#include "sprout/io/evaluation_json.hpp"
 
 namespace sprout::python {
 

@@ -4,7 +4,7 @@
 // {name: unweighted Z_i}.
 #include <pybind11/pybind11.h>
 
-#include "sprout/objective.hpp"
+#include "sprout/objective/objective.hpp"
 
 namespace sprout::python {
 

@@ -8,8 +8,8 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "evaluation_dict.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/objective/flat_objective.hpp"
 
 namespace sprout::python {
 namespace {

@@ -4,8 +4,8 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/version.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/base/version.hpp"
 
 PYBIND11_MODULE(sprout, m) {
   namespace py = pybind11;

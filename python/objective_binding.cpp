@@ -7,7 +7,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "evaluation_dict.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::python {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/plan_json.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
+#include "sprout/report/plan_json.hpp"
 
 namespace sprout::python {
 namespace {

@@ -5,9 +5,9 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/io/scenario_io.hpp"
 
 namespace sprout::python {
 namespace {

@@ -1,7 +1,7 @@
-#include "builtin_refiners.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
-#include "ipopt_refiner.hpp"
-#include "nlopt_refiner.hpp"
+#include "ipopt/ipopt_refiner.hpp"
+#include "nlopt/nlopt_refiner.hpp"
 
 namespace sprout {
 

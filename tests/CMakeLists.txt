@@ -10,7 +10,7 @@ target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The tests' own code at -O1: it is checks and calls into the libraries, which keep their -O2/-O3.
 # This saves a third of the suite's compile time, and the suite runs as fast.
 target_compile_options(sprout_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
-target_link_libraries(sprout_tests PRIVATE sprout::core sprout::plugins sprout::refine doctest::doctest GDAL::GDAL sprout_warnings)
+target_link_libraries(sprout_tests PRIVATE sprout::sprout doctest::doctest GDAL::GDAL sprout_warnings)
 
 # Tests may read the team's shared data beside the project; a user's clone has none, and those
 # tests then report themselves skipped (they print "SKIPPED:").
@@ -36,13 +36,13 @@ endif()
 if(SPROUT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(sprout_bench_objective bench/objective_bench.cpp)
-  target_link_libraries(sprout_bench_objective PRIVATE sprout::core benchmark::benchmark
+  target_link_libraries(sprout_bench_objective PRIVATE sprout::io benchmark::benchmark
                         sprout_warnings)
   target_compile_definitions(sprout_bench_objective PRIVATE SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 if(SPROUT_BUILD_BENCHMARKS)
   add_executable(sprout_bench_plant_growth bench/plant_growth_bench.cpp)
-  target_link_libraries(sprout_bench_plant_growth PRIVATE sprout::core sprout::plugins
+  target_link_libraries(sprout_bench_plant_growth PRIVATE sprout::io sprout::plugins
                         sprout_warnings)
   target_compile_definitions(sprout_bench_plant_growth PRIVATE
                              SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -54,7 +54,7 @@ endif()
 if(NOT SPROUT_SANITIZE)
   add_executable(sprout_timing_tests doctest_main.cpp timing/test_time_limits.cpp)
   target_include_directories(sprout_timing_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(sprout_timing_tests PRIVATE sprout::core sprout::plugins sprout::refine
+  target_link_libraries(sprout_timing_tests PRIVATE sprout::sprout
                         doctest::doctest sprout_warnings)
   if(TARGET sprout::pagmo)
     target_link_libraries(sprout_timing_tests PRIVATE sprout::pagmo)
@@ -67,7 +67,7 @@ endif()
 foreach(fault wrong_version no_entry duplicate_term)
   add_library(sprout_test_plugin_${fault} MODULE plugins/faulty_plugin.cpp)
   target_compile_definitions(sprout_test_plugin_${fault} PRIVATE SPROUT_TEST_FAULT_${fault})
-  target_link_libraries(sprout_test_plugin_${fault} PRIVATE sprout::core sprout_warnings)
+  target_link_libraries(sprout_test_plugin_${fault} PRIVATE sprout::pipeline sprout_warnings)
   add_dependencies(sprout_tests sprout_test_plugin_${fault})
 endforeach()
 add_dependencies(sprout_tests sprout_example_plugin)

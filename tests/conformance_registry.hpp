@@ -1,9 +1,9 @@
 #pragma once
 // The seeders the conformance suite runs: every built-in one and, when sprout is built with
 // pagmo2, every pagmo:* seeder too (they must pass the same battery).
-#include "builtin_seeders.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 #ifdef SPROUT_HAVE_PAGMO
-#include "pagmo/pagmo_seeders.hpp"
+#include "sprout/pagmo/pagmo_seeders.hpp"
 #endif
 
 namespace sprout::test {

@@ -5,8 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "sprout/objective.hpp"
-#include "sprout/seeder.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/pipeline/seeder.hpp"
 
 namespace sprout::test {
 

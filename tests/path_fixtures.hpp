@@ -2,8 +2,8 @@
 // Paths over the built-in `paper` scenario for gradient and agreement tests.
 #include <random>
 
-#include "sprout/bspline.hpp"
-#include "sprout/scenario.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace sprout::test {
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <numbers>
 
-#include "sprout/scenario_io.hpp"
-#include "sprout/seeder.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/pipeline/seeder.hpp"
 
 namespace sprout::test {
 

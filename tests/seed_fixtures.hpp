@@ -5,8 +5,8 @@
 #include <numbers>
 #include <vector>
 
-#include "builtin_seeders.hpp"
 #include "scenario_fixtures.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 namespace sprout::test {
 

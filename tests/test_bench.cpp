@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "builtin_seeders.hpp"
 #include "cli_runner.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/bench_report.hpp"
+#include "sprout/bench/bench_report.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 #include "svg_render.hpp"
 
 using namespace sprout;

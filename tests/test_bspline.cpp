@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sprout/bspline.hpp"
+#include "sprout/path/bspline.hpp"
 
 namespace sprout {
 namespace {

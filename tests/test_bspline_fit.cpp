@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sprout/bspline.hpp"
+#include "sprout/path/bspline.hpp"
 
 using namespace sprout;
 

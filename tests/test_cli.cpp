@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "sprout/input_error.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -3,12 +3,12 @@
 // the number of threads seeding and refining the candidates.
 #include <doctest/doctest.h>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "cli_runner.hpp"
 #include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/plan_json.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
+#include "sprout/report/plan_json.hpp"
 
 using namespace sprout;
 

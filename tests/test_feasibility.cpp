@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "scenario_fixtures.hpp"
-#include "sprout/objective.hpp"
+#include "sprout/objective/objective.hpp"
 
 using namespace sprout;
 using sprout::test::one_sphere;

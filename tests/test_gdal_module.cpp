@@ -1,4 +1,4 @@
-// The GDAL module (sprout/gdal_module.hpp) is loaded only when a DEM is read: a plan over
+// The GDAL module (sprout/scenario/gdal_module.hpp) is loaded only when a DEM is read: a plan over
 // generated terrain never maps GDAL, a plan over a DEM loads the module from beside
 // libsprout_core, and without it the error names the file. Each check runs the real `sprout` in a
 // process of its own: this test binary links GDAL itself (to write its fixtures), so whether GDAL
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "sprout/version.hpp"
+#include "sprout/base/version.hpp"
 
 using namespace sprout::test;
 

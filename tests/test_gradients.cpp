@@ -7,11 +7,11 @@
 
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/feasibility_penalty.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/gradient_check.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/standard_terms.hpp"
+#include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/objective/gradient_check.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/objective/standard_terms.hpp"
 
 using namespace sprout;
 

@@ -12,7 +12,7 @@
 #include "plant_growth/light_field.hpp"
 #include "plant_growth/obstacle_model.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/feasibility.hpp"
+#include "sprout/objective/feasibility.hpp"
 
 using namespace sprout;
 using namespace sprout::plant_growth;

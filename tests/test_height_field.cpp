@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sprout/height_field.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/scenario/height_field.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 
 namespace {
 

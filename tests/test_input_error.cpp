@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 TEST_CASE("input error: the message names the field, then the problem") {
   const sprout::InputError e("uav.speed", "must be positive, got -1");

@@ -1,7 +1,7 @@
-// The Ipopt refiner (refine/ipopt_refiner.hpp): on MSPGPP seeds of the paper scenario it returns a
-// feasible best cheaper than the seeds, deterministically and silently (stdout carries JSON),
-// within a time budget, with a faulty objective (throwing, NaN) ending in the seed kept, and from
-// two threads at once (Ipopt's MUMPS is not reentrant: the refiner serialises solves).
+// The Ipopt refiner (refine/ipopt/ipopt_refiner.hpp): on MSPGPP seeds of the paper scenario it
+// returns a feasible best cheaper than the seeds, deterministically and silently (stdout carries
+// JSON), within a time budget, with a faulty objective (throwing, NaN) ending in the seed kept, and
+// from two threads at once (Ipopt's MUMPS is not reentrant: the refiner serialises solves).
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -18,15 +18,15 @@
 #include <stdexcept>
 #include <thread>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "faulty_term.hpp"
-#include "ipopt_formulation.hpp"
-#include "ipopt_jacobian.hpp"
+#include "ipopt/ipopt_formulation.hpp"
+#include "ipopt/ipopt_jacobian.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 #include "test_support.hpp"
 
 using namespace sprout;

@@ -9,10 +9,10 @@
 
 #include "cli_runner.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/mission.hpp"
-#include "sprout/mission_formats.hpp"
-#include "sprout/path_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/mission/mission.hpp"
+#include "sprout/mission/mission_formats.hpp"
 
 using namespace sprout;
 using test::json;

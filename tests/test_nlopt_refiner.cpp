@@ -1,5 +1,5 @@
-// The NLopt refiners (refine/nlopt_refiner.hpp): on MSPGPP seeds of the paper scenario each one
-// returns a feasible best no worse than the seeds, deterministically, within its budget, and a
+// The NLopt refiners (refine/nlopt/nlopt_refiner.hpp): on MSPGPP seeds of the paper scenario each
+// one returns a feasible best no worse than the seeds, deterministically, within its budget, and a
 // faulty objective (throwing, NaN) ends with the seed kept and a report that says why.
 #include <doctest/doctest.h>
 
@@ -10,13 +10,13 @@
 #include <map>
 #include <stdexcept>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "faulty_term.hpp"
-#include "nlopt_refiner.hpp"
+#include "nlopt/nlopt_refiner.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 #include "test_support.hpp"
 
 using namespace sprout;

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "sprout/parallel_for.hpp"
+#include "sprout/base/parallel_for.hpp"
 
 using namespace sprout;
 

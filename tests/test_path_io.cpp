@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sprout/input_error.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/io/scenario_io.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "scenario_fixtures.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/path_thinning.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/mission/path_thinning.hpp"
 
 using namespace sprout;
 

@@ -10,13 +10,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "conformance_registry.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/pipeline/planner.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
 using namespace sprout;
 

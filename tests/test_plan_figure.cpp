@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "builtin_refiners.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/plan_figure.hpp"
+#include "sprout/figures/plan_figure.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 #include "svg_render.hpp"
 
 using namespace sprout;

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "cli_runner.hpp"
-#include "sprout/version.hpp"
+#include "sprout/base/version.hpp"
 
 using namespace sprout::test;
 

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <string>
 
-#include "builtin_seeders.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/plugin_set.hpp"
-#include "sprout/scenario_io.hpp"
-#include "sprout/version.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/base/version.hpp"
+#include "sprout/extension/plugin_set.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 #include "test_support.hpp"
 
 using namespace sprout;

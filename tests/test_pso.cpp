@@ -2,11 +2,11 @@
 // The seeder conformance suite covers what every seeder must do.
 #include <doctest/doctest.h>
 
-#include "builtin_seeders.hpp"
-#include "pso/initial_swarm.hpp"
 #include "pso/swarm.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/pipeline/initial_detours.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 using namespace sprout;
 
@@ -78,8 +78,8 @@ TEST_CASE("pso: positions stay inside the box") {
   const FlatObjective flat(problem.objective, problem.spline.control_points);
   Rng rng(5);
   // Wide initial noise and the largest allowed steps push particles into the walls.
-  pso::Swarm swarm(pso::initial_positions(flat, 50, 0.5, rng), flat.lower_bounds(),
-                   flat.upper_bounds(), std::vector<double>(flat.dimension(), 1000.0));
+  pso::Swarm swarm(initial_detours(flat, 50, 0.5, rng), flat.lower_bounds(), flat.upper_bounds(),
+                   std::vector<double>(flat.dimension(), 1000.0));
   for (std::size_t i = 0; i < swarm.size(); ++i) {
     CHECK(inside(swarm.particle(i).position, swarm));
     swarm.score(i, pso::Fitness{false, static_cast<double>(i)});

@@ -7,10 +7,10 @@
 #include <map>
 #include <stdexcept>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "faulty_term.hpp"
 #include "scenario_fixtures.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
 using namespace sprout;
 

@@ -3,8 +3,8 @@
 
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/route.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/path/route.hpp"
 
 using namespace sprout;
 

@@ -11,10 +11,10 @@
 #include "rrt/rrt_seeder.hpp"
 #include "rrt/rrt_tree.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/feasibility.hpp"
-#include "sprout/seed_recorder.hpp"
-#include "sprout/smoothed_offer.hpp"
+#include "sprout/objective/feasibility.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
+#include "sprout/pipeline/smoothed_offer.hpp"
 
 using namespace sprout;
 using namespace sprout::rrt;

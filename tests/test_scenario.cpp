@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "sprout/input_error.hpp"
-#include "sprout/scenario.hpp"
-#include "sprout/scenario_io.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/scenario/scenario.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -25,7 +25,7 @@ using sprout::Scenario;
 using sprout::Vec3;
 using sprout::test::contains;
 
-// cost-model §2, written out independently of lib/sprout/threat.cpp.
+// cost-model §2, written out independently of lib/sprout/scenario/threat.cpp.
 struct ExpectedRadii {
   double hard, danger;
 };

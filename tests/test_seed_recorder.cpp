@@ -5,8 +5,8 @@
 
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/seed_recorder.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
 
 using namespace sprout;
 

@@ -11,10 +11,10 @@
 #include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/route.hpp"
-#include "sprout/seed_recorder.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/path/route.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
 
 using namespace sprout;
 

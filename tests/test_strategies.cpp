@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "builtin_seeders.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/seeder.hpp"
+#include "sprout/pipeline/seeder.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 using namespace sprout;
 

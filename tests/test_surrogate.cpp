@@ -7,9 +7,9 @@
 
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/feasibility_penalty.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/standard_terms.hpp"
+#include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/objective/standard_terms.hpp"
 
 using namespace sprout;
 

@@ -6,9 +6,9 @@
 #include <limits>
 
 #include "scenario_fixtures.hpp"
-#include "sprout/svg_axes.hpp"
-#include "sprout/svg_figures.hpp"
-#include "sprout/svg_writer.hpp"
+#include "sprout/figures/svg_axes.hpp"
+#include "sprout/figures/svg_figures.hpp"
+#include "sprout/figures/svg_writer.hpp"
 #include "svg_render.hpp"
 
 using namespace sprout;

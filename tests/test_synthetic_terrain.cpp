@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sprout/input_error.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 
 namespace {
 

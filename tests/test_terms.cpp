@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "scenario_fixtures.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/standard_terms.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/objective/standard_terms.hpp"
 
 using namespace sprout;
 using sprout::test::one_sphere;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sprout/threat.hpp"
+#include "sprout/scenario/threat.hpp"
 
 using namespace sprout;
 

@@ -1,5 +1,5 @@
 # The GDAL module: the only code that calls GDAL or OGR (DEM files, their CRS, the conversion of a
-# DEM's coordinates to WGS 84). The core reaches it through sprout/gdal_module.hpp.
+# DEM's coordinates to WGS 84). The core reaches it through sprout/scenario/gdal_module.hpp.
 file(GLOB SPROUT_GDAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(BUILD_SHARED_LIBS)
   # A library of its own that the core dlopens on first use, so that a process that never reads

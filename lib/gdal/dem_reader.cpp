@@ -13,8 +13,8 @@
 
 #include "dataset.hpp"
 #include "operations.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 
 namespace sprout::gdal {
 namespace {

@@ -1,8 +1,8 @@
 // The module's entry point: the table of its operations, found by dlsym in a shared build and
 // called directly in a static one (sprout/gdal_module.cpp).
 #include "operations.hpp"
-#include "sprout/gdal_module.hpp"
-#include "sprout/module_loader.hpp"
+#include "sprout/base/module_loader.hpp"
+#include "sprout/scenario/gdal_module.hpp"
 
 SPROUT_MODULE_VERSION(sprout_gdal_operations);
 

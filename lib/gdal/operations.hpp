@@ -1,11 +1,11 @@
 #pragma once
-// The GDAL module's operations (sprout/gdal_module.hpp says what each does). Named apart from
-// the core's own read_dem: a call inside the module must not bind to the core's forwarder, which
-// would call the module again.
+// The GDAL module's operations (sprout/scenario/gdal_module.hpp says what each does). Named apart
+// from the core's own read_dem: a call inside the module must not bind to the core's forwarder,
+// which would call the module again.
 #include <memory>
 #include <string>
 
-#include "sprout/gdal_module.hpp"
+#include "sprout/scenario/gdal_module.hpp"
 
 namespace sprout::gdal {
 

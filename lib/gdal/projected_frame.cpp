@@ -5,7 +5,7 @@
 #include <string>
 
 #include "operations.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::gdal {
 namespace {

@@ -5,9 +5,9 @@
 #include <utility>
 
 #include "leaders.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/feasibility_penalty.hpp"
-#include "sprout/seed_recorder.hpp"
+#include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
 
 namespace sprout::gwo {
 

@@ -6,8 +6,8 @@
 #include <functional>
 #include <vector>
 
-#include "sprout/seeder.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/pipeline/seeder.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 #include "wolf_pack.hpp"
 
 namespace sprout::gwo {

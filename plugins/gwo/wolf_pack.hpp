@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "sprout/rng.hpp"
-#include "sprout/scenario.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace sprout::gwo {
 

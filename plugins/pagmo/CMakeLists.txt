@@ -1,4 +1,4 @@
-# sprout::pagmo: sprout's path problem as a pagmo2 problem, MSPGPP as a pagmo2 algorithm, pagmo2's
+# sprout::pagmo, the pagmo2 adapter: sprout's path problem as a pagmo2 problem, MSPGPP as a pagmo2 algorithm, pagmo2's
 # algorithms as sprout seeders, and Pareto fronts (docs/pagmo.md). Optional: built only when pagmo
 # 2.18 or later is found (Debian: libpagmo-dev); everything else builds without it. The only
 # target that includes pagmo's headers; whoever links it gets SPROUT_HAVE_PAGMO defined.
@@ -20,19 +20,19 @@ set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_
 install(TARGETS sprout_pagmo LIBRARY)
 if(BUILD_SHARED_LIBS)
   # A shared `sprout` command does not link it: it loads it on first use (cli/pagmo_loader.cpp),
-  # as a sprout module, from the folder of libsprout_core (sprout/module_loader.hpp).
+  # as a sprout module, from the folder of libsprout_core (sprout/base/module_loader.hpp).
   set_target_properties(sprout_pagmo PROPERTIES LIBRARY_OUTPUT_DIRECTORY
                         $<TARGET_FILE_DIR:sprout_core>)
 else()
   # Static: linked wherever it is used, and called directly.
   target_compile_definitions(sprout_pagmo PUBLIC SPROUT_PAGMO_LINKED)
 endif()
-# Its headers are included as "pagmo/<file>.hpp" through sprout::plugins' include directory
-# (plugins/), like the other seeders'. That directory is searched before pagmo's own
-# <pagmo/...>, so no file here may share a name with one of pagmo's headers (problem.hpp,
-# algorithm.hpp, types.hpp, io.hpp, rng.hpp, ...).
+# Its headers are spelled "sprout/pagmo/<file>.hpp" (include/), where they are installed; above
+# the seeders and the refiners, it may use both.
+target_include_directories(sprout_pagmo PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(sprout_pagmo PUBLIC SPROUT_HAVE_PAGMO)
 # pagmo's and Boost's headers are system headers (an imported target's include directories are
 # SYSTEM), so -Werror applies to sprout's code only.
-target_link_libraries(sprout_pagmo PUBLIC sprout::core sprout::plugins sprout::refine Pagmo::pagmo
+target_link_libraries(sprout_pagmo PUBLIC sprout::plugins sprout::refine sprout::figures Pagmo::pagmo
                       PRIVATE sprout_warnings)

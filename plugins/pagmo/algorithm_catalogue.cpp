@@ -1,4 +1,4 @@
-#include "pagmo/algorithm_catalogue.hpp"
+#include "sprout/pagmo/algorithm_catalogue.hpp"
 
 #include <pagmo/algorithms/bee_colony.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
@@ -13,7 +13,7 @@
 
 #include <limits>
 
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

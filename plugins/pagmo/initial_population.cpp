@@ -1,9 +1,9 @@
-#include "pagmo/initial_population.hpp"
+#include "sprout/pagmo/initial_population.hpp"
 
 #include <algorithm>
 
-#include "pso/initial_swarm.hpp"
-#include "sprout/rng.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/pipeline/initial_detours.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {
@@ -25,7 +25,7 @@ pagmo::population initial_population(const pagmo::problem& problem, const PathPr
   Rng rng(seed);
   const auto& lo = path.model().lower();
   const auto& hi = path.model().upper();
-  for (auto x : pso::initial_positions(path.model().flat(), size, kDetourJitter, rng)) {
+  for (auto x : initial_detours(path.model().flat(), size, kDetourJitter, rng)) {
     for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
     pop.push_back(x);
   }

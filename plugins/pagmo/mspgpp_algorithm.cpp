@@ -1,4 +1,4 @@
-#include "pagmo/mspgpp_algorithm.hpp"
+#include "sprout/pagmo/mspgpp_algorithm.hpp"
 
 #include <pagmo/problem.hpp>
 
@@ -6,9 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "builtin_seeders.hpp"
-#include "pagmo/path_problem.hpp"
-#include "pagmo/population_merge.hpp"
+#include "sprout/pagmo/path_problem.hpp"
+#include "sprout/pagmo/population_merge.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

@@ -1,8 +1,8 @@
-#include "pagmo/pagmo_operations.hpp"
+#include "sprout/pagmo/pagmo_operations.hpp"
 
-#include "pagmo/pagmo_seeders.hpp"
-#include "pagmo/pareto_report.hpp"
-#include "sprout/module_loader.hpp"
+#include "sprout/base/module_loader.hpp"
+#include "sprout/pagmo/pagmo_seeders.hpp"
+#include "sprout/pagmo/pareto_report.hpp"
 
 SPROUT_MODULE_VERSION(sprout_pagmo_operations);
 

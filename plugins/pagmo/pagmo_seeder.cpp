@@ -1,4 +1,4 @@
-#include "pagmo/pagmo_seeder.hpp"
+#include "sprout/pagmo/pagmo_seeder.hpp"
 
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "pagmo/initial_population.hpp"
-#include "pagmo/recorded_problem.hpp"
+#include "sprout/pagmo/initial_population.hpp"
+#include "sprout/pagmo/recorded_problem.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

@@ -1,9 +1,9 @@
-#include "pagmo/pagmo_seeders.hpp"
+#include "sprout/pagmo/pagmo_seeders.hpp"
 
 #include <memory>
 
-#include "pagmo/algorithm_catalogue.hpp"
-#include "pagmo/pagmo_seeder.hpp"
+#include "sprout/pagmo/algorithm_catalogue.hpp"
+#include "sprout/pagmo/pagmo_seeder.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

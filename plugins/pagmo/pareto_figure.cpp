@@ -1,4 +1,4 @@
-#include "pagmo/pareto_figure.hpp"
+#include "sprout/pagmo/pareto_figure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "sprout/svg_axes.hpp"
-#include "sprout/svg_writer.hpp"
+#include "sprout/figures/svg_axes.hpp"
+#include "sprout/figures/svg_writer.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

@@ -1,4 +1,4 @@
-#include "pagmo/pareto_front.hpp"
+#include "sprout/pagmo/pareto_front.hpp"
 
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/moead.hpp>
@@ -11,9 +11,9 @@
 #include <chrono>
 #include <limits>
 
-#include "pagmo/initial_population.hpp"
-#include "pagmo/path_problem.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/pagmo/initial_population.hpp"
+#include "sprout/pagmo/path_problem.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

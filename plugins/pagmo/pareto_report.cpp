@@ -1,12 +1,12 @@
-#include "pagmo/pareto_report.hpp"
+#include "sprout/pagmo/pareto_report.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "pagmo/pareto_figure.hpp"
-#include "sprout/evaluation_json.hpp"
-#include "sprout/result_json.hpp"
-#include "sprout/svg_figures.hpp"
+#include "sprout/figures/svg_figures.hpp"
+#include "sprout/io/evaluation_json.hpp"
+#include "sprout/pagmo/pareto_figure.hpp"
+#include "sprout/report/result_json.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

@@ -1,13 +1,13 @@
-#include "pagmo/path_model.hpp"
+#include "sprout/pagmo/path_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "pagmo/term_bounds.hpp"
-#include "sprout/feasibility.hpp"
-#include "sprout/feasibility_penalty.hpp"
+#include "sprout/objective/feasibility.hpp"
+#include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/pagmo/term_bounds.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

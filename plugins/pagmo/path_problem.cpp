@@ -1,11 +1,11 @@
-#include "pagmo/path_problem.hpp"
+#include "sprout/pagmo/path_problem.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

@@ -1,4 +1,4 @@
-#include "pagmo/population_merge.hpp"
+#include "sprout/pagmo/population_merge.hpp"
 
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/constrained.hpp>

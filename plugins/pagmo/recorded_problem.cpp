@@ -1,4 +1,4 @@
-#include "pagmo/recorded_problem.hpp"
+#include "sprout/pagmo/recorded_problem.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,11 +1,11 @@
-#include "pagmo/term_bounds.hpp"
+#include "sprout/pagmo/term_bounds.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "sprout/constants.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/constants.hpp"
+#include "sprout/base/input_error.hpp"
 
 namespace sprout::pagmo_plugin {
 namespace {

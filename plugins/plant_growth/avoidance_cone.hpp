@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "plant_growth/obstacle_model.hpp"
-#include "sprout/rng.hpp"
-#include "sprout/types.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/base/types.hpp"
 
 namespace sprout::plant_growth {
 

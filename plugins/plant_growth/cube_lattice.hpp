@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sprout/types.hpp"
+#include "sprout/base/types.hpp"
 
 namespace sprout::plant_growth {
 

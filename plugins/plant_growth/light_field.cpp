@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sprout/check_nodes.hpp"
+#include "sprout/path/check_nodes.hpp"
 
 namespace sprout::plant_growth {
 namespace {

@@ -20,8 +20,8 @@
 
 #include "plant_growth/cube_lattice.hpp"
 #include "plant_growth/obstacle_model.hpp"
-#include "sprout/rng.hpp"
-#include "sprout/types.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/base/types.hpp"
 
 namespace sprout::plant_growth {
 

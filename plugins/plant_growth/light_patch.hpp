@@ -8,9 +8,9 @@
 #include <functional>
 #include <optional>
 
-#include "sprout/rng.hpp"
-#include "sprout/scenario.hpp"
-#include "sprout/types.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/base/types.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace sprout::plant_growth {
 

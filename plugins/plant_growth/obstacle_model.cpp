@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sprout/check_nodes.hpp"
+#include "sprout/path/check_nodes.hpp"
 
 namespace sprout::plant_growth {
 

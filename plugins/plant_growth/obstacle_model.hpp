@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "sprout/scenario.hpp"
-#include "sprout/types.hpp"
+#include "sprout/base/types.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace sprout::plant_growth {
 

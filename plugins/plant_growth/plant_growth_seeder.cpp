@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "plant_growth/light_patch.hpp"
-#include "sprout/bspline.hpp"
-#include "sprout/constants.hpp"
-#include "sprout/parallel_for.hpp"
-#include "sprout/seed_recorder.hpp"
-#include "sprout/smoothed_offer.hpp"
+#include "sprout/base/constants.hpp"
+#include "sprout/base/parallel_for.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
+#include "sprout/pipeline/smoothed_offer.hpp"
 
 namespace sprout::plant_growth {
 

@@ -5,9 +5,9 @@
 // smoothing, multi-objective ranking) and sprout's danger shadow and route exploration
 // (docs/algorithms.md says which is whose).
 #include "growth.hpp"
-#include "sprout/seed_recorder.hpp"
-#include "sprout/seeder.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
+#include "sprout/pipeline/seeder.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 namespace sprout::plant_growth {
 

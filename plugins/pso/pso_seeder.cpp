@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "initial_swarm.hpp"
-#include "sprout/feasibility_penalty.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/seed_recorder.hpp"
+#include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/pipeline/initial_detours.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
 #include "swarm.hpp"
 
 namespace sprout::pso {
@@ -40,7 +40,7 @@ SeedResult PsoSeeder::seed(const Problem& problem, const SeedRequest& request) c
   const FlatObjective flat(problem.objective, problem.spline.control_points, problem.spline.degree);
   SeedRecorder recorder(problem, request);
   Rng rng(request.seed);
-  Swarm swarm(initial_positions(flat, params_.swarm, params_.init_jitter, rng), flat.lower_bounds(),
+  Swarm swarm(initial_detours(flat, params_.swarm, params_.init_jitter, rng), flat.lower_bounds(),
               flat.upper_bounds(), max_speeds(flat, params_.velocity_clamp));
   Motion motion{params_.inertia, params_.c1, params_.c2};
   bool first = true;

@@ -6,8 +6,8 @@
 // PSO candidate hands over to a refiner as it is; a clamped cubic B-spline is smooth whatever the
 // particle, so the swarm does not waste itself on zig-zags the maneuver term would punish; and the
 // dimension is fixed (3 (M-2)), which a swarm of vectors needs. Start and target are pinned.
-#include "sprout/seeder.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/pipeline/seeder.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 namespace sprout::pso {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "sprout/rng.hpp"
+#include "sprout/base/rng.hpp"
 
 namespace sprout::pso {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "sprout/bspline.hpp"
-#include "sprout/seed_recorder.hpp"
-#include "sprout/smoothed_offer.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/pipeline/seed_recorder.hpp"
+#include "sprout/pipeline/smoothed_offer.hpp"
 
 namespace sprout::rrt {
 

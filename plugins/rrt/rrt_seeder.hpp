@@ -5,8 +5,8 @@
 // smoothing off, the raw path resampled to N waypoints: the paper's comparison, which shows
 // RRT's zigzags (and whose candidates need up to N control points, so refining them is slow).
 #include "rrt/rrt_tree.hpp"
-#include "sprout/seeder.hpp"
-#include "sprout/seeder_registry.hpp"
+#include "sprout/pipeline/seeder.hpp"
+#include "sprout/pipeline/seeder_registry.hpp"
 
 namespace sprout::rrt {
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <random>
 
-#include "sprout/bspline.hpp"
-#include "sprout/flat_objective.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/path/bspline.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "builtin_seeders.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 namespace {
 

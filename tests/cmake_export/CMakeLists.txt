@@ -9,10 +9,11 @@ find_package(sprout 0.1 REQUIRED)
 message(STATUS "sprout ${sprout_VERSION} from ${sprout_DIR}")
 
 add_executable(consumer consumer.cpp)
-target_link_libraries(consumer PRIVATE sprout::core sprout::plugins sprout::refine)
+target_link_libraries(consumer PRIVATE sprout::sprout)
 target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
-# A plugin, as a user builds one: a shared module that links sprout::core.
+# A plugin, as a user builds one: a shared module that links sprout::pipeline (the seeder and
+# cost-term interfaces and the plugin entry point).
 add_library(consumer_plugin MODULE consumer_plugin.cpp)
-target_link_libraries(consumer_plugin PRIVATE sprout::core)
+target_link_libraries(consumer_plugin PRIVATE sprout::pipeline)
 target_compile_options(consumer_plugin PRIVATE -Wall -Wextra -Wpedantic -Werror)

@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sprout/objective.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/planner.hpp"
+#include "sprout/base/version.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
-#include "sprout/scenario_io.hpp"
-#include "sprout/terrain_sources.hpp"
-#include "sprout/version.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 
 int main() {
   auto scenario = std::make_shared<const sprout::Scenario>(sprout::resolve_scenario("paper"));

@@ -2,7 +2,7 @@
 // installed `sprout` with --plugin. Its term: level flight, the sum of squared height changes.
 #include <memory>
 
-#include "sprout/plugin.hpp"
+#include "sprout/extension/plugin.hpp"
 
 namespace {
 

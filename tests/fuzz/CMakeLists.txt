@@ -2,15 +2,16 @@
 # Their code is in fuzz_inputs.cpp; scripts/fuzz runs them. The core library is compiled once more
 # for them, with coverage instrumentation, so that the ordinary tests do not pay for it.
 set(SPROUT_FUZZ_FLAGS -fsanitize=fuzzer-no-link ${SPROUT_SANITIZE_COMPILE_FLAGS})
+# The fuzzed inputs reach the core and io/ only (scenario and path files, DEMs).
 get_target_property(SPROUT_CORE_FUZZ_SOURCES sprout_core SOURCES)
+get_target_property(SPROUT_IO_FUZZ_SOURCES sprout_io SOURCES)
+list(APPEND SPROUT_CORE_FUZZ_SOURCES ${SPROUT_IO_FUZZ_SOURCES})
 # The DEM reader is fuzzed, so the GDAL module is linked in, as in a static build (a shared build
 # has it as a target of its own; a static one has its sources in the core's already).
 if(TARGET sprout_gdal)
   get_target_property(SPROUT_GDAL_FUZZ_SOURCES sprout_gdal SOURCES)
   list(APPEND SPROUT_CORE_FUZZ_SOURCES ${SPROUT_GDAL_FUZZ_SOURCES})
 endif()
-# Benchmark reports and figures are never reached from the fuzzed inputs.
-list(FILTER SPROUT_CORE_FUZZ_SOURCES EXCLUDE REGEX "/(bench_[a-z_]+|svg_figures)\\.cpp$")
 add_library(sprout_core_fuzz STATIC ${SPROUT_CORE_FUZZ_SOURCES})
 target_include_directories(sprout_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_compile_options(sprout_core_fuzz PRIVATE ${SPROUT_FUZZ_FLAGS})

@@ -10,13 +10,13 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "sprout/check_nodes.hpp"
-#include "sprout/evaluation_json.hpp"
-#include "sprout/input_error.hpp"
-#include "sprout/objective.hpp"
-#include "sprout/path_io.hpp"
-#include "sprout/scenario_io.hpp"
-#include "sprout/terrain_sources.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/evaluation_json.hpp"
+#include "sprout/io/path_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/objective/objective.hpp"
+#include "sprout/path/check_nodes.hpp"
+#include "sprout/scenario/terrain_sources.hpp"
 
 namespace sprout::fuzz {
 namespace {

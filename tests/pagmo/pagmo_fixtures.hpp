@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "pagmo/path_problem.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
-#include "sprout/rng.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/pagmo/path_problem.hpp"
 
 namespace sprout::test {
 

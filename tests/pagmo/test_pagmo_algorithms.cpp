@@ -13,9 +13,9 @@
 #include <pagmo/problems/rosenbrock.hpp>
 #include <pagmo/utils/multi_objective.hpp>
 
-#include "pagmo/mspgpp_algorithm.hpp"
-#include "pagmo/refine_algorithm.hpp"
 #include "pagmo_fixtures.hpp"
+#include "sprout/pagmo/mspgpp_algorithm.hpp"
+#include "sprout/pagmo/refine_algorithm.hpp"
 
 using namespace sprout;
 using namespace sprout::pagmo_plugin;

@@ -4,9 +4,9 @@
 #include <doctest/doctest.h>
 
 #include "cli_runner.hpp"
-#include "pagmo/pagmo_seeders.hpp"
 #include "pagmo_fixtures.hpp"
-#include "sprout/input_error.hpp"
+#include "sprout/base/input_error.hpp"
+#include "sprout/pagmo/pagmo_seeders.hpp"
 
 using namespace sprout;
 

@@ -5,10 +5,10 @@
 #include <pagmo/utils/multi_objective.hpp>
 
 #include "cli_runner.hpp"
-#include "pagmo/pareto_front.hpp"
-#include "pagmo/pareto_report.hpp"
 #include "pagmo_fixtures.hpp"
 #include "scenario_fixtures.hpp"
+#include "sprout/pagmo/pareto_front.hpp"
+#include "sprout/pagmo/pareto_report.hpp"
 
 using namespace sprout;
 using namespace sprout::pagmo_plugin;

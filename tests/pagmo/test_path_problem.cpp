@@ -9,9 +9,9 @@
 #include <cmath>
 #include <thread>
 
-#include "pagmo/path_problem.hpp"
 #include "pagmo_fixtures.hpp"
-#include "sprout/gradient_check.hpp"
+#include "sprout/objective/gradient_check.hpp"
+#include "sprout/pagmo/path_problem.hpp"
 
 using namespace sprout;
 using namespace sprout::pagmo_plugin;

@@ -4,8 +4,8 @@
 // "length", which sprout has).
 #include <memory>
 
-#include "sprout/plugin.hpp"
-#include "sprout/standard_terms.hpp"
+#include "sprout/extension/plugin.hpp"
+#include "sprout/objective/standard_terms.hpp"
 
 namespace {
 

@@ -5,12 +5,12 @@
 
 #include <chrono>
 
-#include "builtin_refiners.hpp"
-#include "builtin_seeders.hpp"
 #include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
-#include "sprout/planner.hpp"
-#include "sprout/scenario_io.hpp"
+#include "sprout/io/scenario_io.hpp"
+#include "sprout/pipeline/planner.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 
 using namespace sprout;
 

@@ -1,0 +1,51 @@
+#include "sprout/base/parallel_for.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace sprout {
+
+std::size_t worker_count(std::size_t threads, std::size_t n) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  return std::max<std::size_t>(1, std::min(threads, n));
+}
+
+void parallel_for(std::size_t n, std::size_t threads,
+                  const std::function<void(std::size_t)>& task) {
+  // One slot per index: nothing may leave a worker thread (that would be std::terminate).
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  const auto work = [&] {
+    for (std::size_t i = 0; !stop.load() && (i = next.fetch_add(1)) < n;) {
+      try {
+        task(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop.store(true);
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  const std::size_t count = worker_count(threads, n);
+  helpers.reserve(count - 1);
+  for (std::size_t k = 1; k < count; ++k) {
+    try {
+      helpers.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  work();
+  for (auto& t : helpers) t.join();
+  // Every index below the first failure of a sequential loop has run here too.
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace sprout

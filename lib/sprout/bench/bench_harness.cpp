@@ -1,0 +1,127 @@
+#include "sprout/bench/bench_harness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sprout/base/constants.hpp"
+
+namespace sprout {
+namespace {
+
+BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std::size_t count) {
+  BenchSummary s;
+  s.scenario = runs[first].scenario;
+  s.seeder = runs[first].seeder;
+  s.runs = count;
+  std::vector<double> z, to_1pct, seconds, evaluations;
+  double best = kInfinity;
+  std::size_t length = 0;
+  for (std::size_t i = first; i < first + count; ++i) {
+    const BenchRun& r = runs[i];
+    seconds.push_back(r.seconds);
+    evaluations.push_back(static_cast<double>(r.evaluations));
+    length = std::max(length, r.history.size());
+    if (!r.feasible) continue;
+    ++s.feasible_runs;
+    z.push_back(r.best.total);
+    to_1pct.push_back(static_cast<double>(r.iterations_to_1pct));
+    if (r.best.total < best) {
+      best = r.best.total;
+      s.best_run = i;
+    }
+  }
+  s.best = z.empty() ? kInfinity : *std::min_element(z.begin(), z.end());
+  s.worst = z.empty() ? kInfinity : *std::max_element(z.begin(), z.end());
+  s.median = z.empty() ? kInfinity : median_of(z);
+  s.median_iterations_to_1pct = to_1pct.empty() ? 0 : median_of(to_1pct);
+  s.median_seconds = median_of(seconds);
+  s.median_evaluations = median_of(evaluations);
+  for (std::size_t k = 0; k < length; ++k) {
+    std::vector<double> column;
+    for (std::size_t i = first; i < first + count; ++i) {
+      const auto& h = runs[i].history;
+      column.push_back(k < h.size() ? h[k] : (h.empty() ? kInfinity : h.back()));
+    }
+    s.median_history.push_back(median_of(column));
+  }
+  return s;
+}
+
+}  // namespace
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (n % 2) return v[n / 2];
+  const double a = v[n / 2 - 1], b = v[n / 2];
+  return std::isinf(a) || std::isinf(b) ? std::max(a, b) : 0.5 * (a + b);
+}
+
+BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
+                      const std::vector<OptionValues>& options, const BenchProgress& progress) {
+  BenchResult result;
+  std::vector<std::unique_ptr<Seeder>> seeders;
+  for (std::size_t k = 0; k < config.seeders.size(); ++k) {
+    seeders.push_back(registry.create(config.seeders[k], options.at(k)));
+  }
+  for (const auto& scenario : config.scenarios) {
+    const Problem problem{
+        config.objective ? config.objective(scenario) : std::make_shared<const Objective>(scenario),
+        config.spline};
+    for (std::size_t k = 0; k < seeders.size(); ++k) {
+      const std::size_t first = result.runs.size();
+      std::vector<BenchRun> refined_runs;
+      for (std::size_t r = 0; r < config.runs; ++r) {
+        if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
+        const std::uint64_t seed = config.first_seed + r;
+        const SeedResult s = seeders[k]->seed(
+            problem, SeedRequest{seed, config.budget, config.candidates, config.threads});
+        BenchRun run;
+        run.scenario = scenario->name;
+        run.seeder = config.seeders[k];
+        run.seed = seed;
+        run.feasible = s.found();
+        if (s.found()) {
+          run.best = s.candidates.front().evaluation;
+          run.best_path = s.candidates.front().path;
+          run.route = s.candidates.front().route;
+          run.routes = s.candidates.size();  // the pool holds one candidate per route
+        }
+        run.history = s.history;
+        run.iterations = s.iterations;
+        run.evaluations = s.evaluations;
+        run.iterations_to_1pct = s.iterations_to_within(0.01);
+        run.seconds = s.seconds;
+        if (config.refiner) {
+          BenchRun refined = run;
+          refined.seeder = config.seeders[k] + " + " + config.refiner_name;
+          if (s.found()) {
+            const RefineResult rr =
+                config.refiner->refine(problem, s.candidates, config.refine_budget, config.threads);
+            refined.best = rr.candidates.front().evaluation;
+            refined.best_path = rr.candidates.front().path;
+            refined.route = rr.candidates.front().route;
+            refined.refine_seconds = rr.seconds;
+            refined.seconds += rr.seconds;
+            for (const auto& rep : rr.reports) refined.evaluations += rep.evaluations;
+            // The history is the seeding's; the refined cost is its last word.
+            if (!refined.history.empty()) refined.history.back() = refined.best.total;
+          }
+          refined_runs.push_back(std::move(refined));
+        }
+        result.runs.push_back(std::move(run));
+      }
+      result.summaries.push_back(summarise(result.runs, first, config.runs));
+      if (!refined_runs.empty()) {
+        const std::size_t refined_first = result.runs.size();
+        for (auto& run : refined_runs) result.runs.push_back(std::move(run));
+        result.summaries.push_back(summarise(result.runs, refined_first, config.runs));
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace sprout

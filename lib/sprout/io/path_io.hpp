@@ -1,0 +1,30 @@
+#pragma once
+// Reading a path a user hands to `sprout eval`: CSV `x,y,z` (an optional header line) or a result
+// JSON with a "path" array of [x, y, z].
+#include <filesystem>
+#include <string>
+
+#include "sprout/base/types.hpp"
+#include "sprout/scenario/scenario.hpp"
+
+namespace sprout {
+
+// Parses the text of a path file (`name` is the file's name for messages): JSON when it starts
+// with '{' or '[', else CSV. Throws InputError("path", ...) naming the line or element:
+// non-numbers, wrong column count, fewer than 2 points, more than 1,000,000.
+Waypoints parse_path_text(const std::string& text, const std::string& name);
+// Reads a path file (at most 100 MB) and parses it with parse_path_text.
+Waypoints read_path_file(const std::filesystem::path& file);
+
+// Throws InputError("path", ...) unless the first point is the scenario's start and the last its
+// target (within 1e-6 m per axis, scaled by the box size).
+void require_endpoints(const Scenario& scenario, const Waypoints& path);
+
+// Throws InputError("path", ...) when evaluating the path would visit more than
+// kMaxPathCheckNodes (10 million) check nodes: a path of absurd length for its threat_step.
+void require_check_node_budget(const Scenario& scenario, const Waypoints& path);
+
+// The straight start-target line as `count` equally spaced waypoints.
+Waypoints straight_path(const Scenario& scenario, std::size_t count);
+
+}  // namespace sprout

@@ -1,0 +1,199 @@
+#include "sprout/objective/feasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "sprout/base/constants.hpp"
+#include "sprout/objective/standard_terms.hpp"
+#include "sprout/path/check_nodes.hpp"
+
+namespace sprout {
+namespace {
+
+// Records one more offender of a kind, keeping the first one's place and the deepest depth.
+void note(std::vector<Violation>& list, ViolationKind kind, std::optional<std::size_t> threat,
+          std::size_t index, const Vec3& where, double depth) {
+  for (auto& v : list) {
+    if (v.kind == kind && v.threat == threat) {
+      ++v.count;
+      v.worst = std::max(v.worst, depth);
+      return;
+    }
+  }
+  list.push_back(Violation{kind, threat, 1, index, where, depth, ""});
+}
+
+std::string describe(const Violation& v, const Scenario& s) {
+  std::ostringstream m;
+  auto at = [&] {
+    std::ostringstream p;
+    p << "(" << v.where.x() << ", " << v.where.y() << ", " << v.where.z() << ")";
+    return p.str();
+  };
+  switch (v.kind) {
+    case ViolationKind::outside_bounds:
+      m << v.count << " waypoint(s) outside the bounds box, first waypoint "
+        << v.segment_or_waypoint << " at " << at();
+      break;
+    case ViolationKind::altitude_band:
+      m << v.count << " waypoint(s) outside altitude [" << s.altitude.min << ", " << s.altitude.max
+        << "], first waypoint " << v.segment_or_waypoint << " at " << at() << ", worst by "
+        << v.worst << " m";
+      break;
+    case ViolationKind::threat_collision:
+      m << v.count << " check node(s) within the hard radius (" << s.zones[*v.threat].radii.hard
+        << " m) of threats[" << *v.threat << "], first on segment " << v.segment_or_waypoint
+        << " at " << at() << ", deepest " << v.worst << " m inside";
+      break;
+    case ViolationKind::terrain_collision:
+      m << v.count << " check node(s) below terrain + safe radius (" << s.uav.safe_radius
+        << " m), first on segment " << v.segment_or_waypoint << " at " << at() << ", deepest "
+        << v.worst << " m";
+      break;
+  }
+  return m.str();
+}
+
+void check_waypoints(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Vec3& p = path[i];
+    if (!s.bounds.contains(p)) {
+      double depth = std::max((s.bounds.min - p).cwiseMax(p - s.bounds.max).maxCoeff(), 0.0);
+      note(out, ViolationKind::outside_bounds, std::nullopt, i, p, depth);
+    }
+    const double alt = s.altitude_of(p);  // eq. 4: h_min <= z <= h_max
+    if (alt < s.altitude.min || alt > s.altitude.max) {
+      double depth = std::max(s.altitude.min - alt, alt - s.altitude.max);
+      note(out, ViolationKind::altitude_band, std::nullopt, i, p, depth);
+    }
+  }
+}
+
+// Threat collisions (eq. 7's l_k <= R) and the minimum clearance l_k - R_hard over all nodes.
+double check_threats(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
+  double min_clearance = kInfinity;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+    for (std::size_t o = 0; o < s.zones.size(); ++o) {
+      const auto& zone = s.zones[o];
+      const double hard = zone.radii.hard;
+      // Skip a pair that can neither collide nor lower the minimum.
+      const double bound = segment_distance_lower_bound(zone, path[j], path[j + 1]) - hard;
+      if (bound > 0 && bound >= min_clearance) continue;
+      for (std::size_t k = 0; k <= seg.m; ++k) {
+        const Vec3 d = seg.node(k);
+        double l = 0;
+        if (!zone.distance(d, l)) continue;
+        min_clearance = std::min(min_clearance, l - hard);
+        if (l <= hard) note(out, ViolationKind::threat_collision, o, j, d, hard - l);
+      }
+    }
+  }
+  return min_clearance;
+}
+
+// Scans one segment's check nodes against the terrain; returns the lowest height above ground.
+double scan_terrain(const Scenario& s, const Waypoints& path, std::size_t j,
+                    std::vector<Violation>* out) {
+  const HeightField& ground = *s.terrain;
+  const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+  double lowest = kInfinity;
+  for (std::size_t k = 0; k <= seg.m; ++k) {
+    const Vec3 d = seg.node(k);
+    const double clearance = d.z() - ground.height(d.x(), d.y());
+    lowest = std::min(lowest, clearance);
+    if (out && clearance < s.uav.safe_radius) {
+      note(*out, ViolationKind::terrain_collision, std::nullopt, j, d,
+           s.uav.safe_radius - clearance);
+    }
+  }
+  return lowest;
+}
+
+// Terrain collisions ([decision] a node below terrain + R_u) and the minimum height above ground.
+// Exact, but most segments fly far above the ground: each gets a lower bound of its clearance
+// from the terrain's block maxima; those that may collide are scanned in path order (so the
+// first offender is the first along the path), the rest lowest bound first until no remaining
+// bound can lower the minimum.
+double check_terrain(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
+  if (!s.terrain) return std::numeric_limits<double>::quiet_NaN();
+  const HeightField& ground = *s.terrain;
+  thread_local std::vector<std::pair<double, std::size_t>> deferred;
+  deferred.clear();
+  double min_clearance = kInfinity;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    const Vec3 &a = path[j], &b = path[j + 1];
+    const double top = ground.max_height_in(std::min(a.x(), b.x()), std::max(a.x(), b.x()),
+                                            std::min(a.y(), b.y()), std::max(a.y(), b.y()));
+    const double bound = std::min(a.z(), b.z()) - top;
+    if (bound < s.uav.safe_radius) {
+      min_clearance = std::min(min_clearance, scan_terrain(s, path, j, &out));
+    } else {
+      deferred.emplace_back(bound, j);
+    }
+  }
+  std::sort(deferred.begin(), deferred.end());
+  for (const auto& [bound, j] : deferred) {
+    if (bound >= min_clearance) break;
+    min_clearance = std::min(min_clearance, scan_terrain(s, path, j, nullptr));
+  }
+  return min_clearance;
+}
+
+// The largest yaw and pitch (steepest |dz| / h, found by comparison so that one arctan is taken).
+void max_angles(const Waypoints& path, double& yaw, double& pitch) {
+  yaw = 0;
+  for (std::size_t j = 1; j + 1 < path.size(); ++j) yaw = std::max(yaw, yaw_angle(path, j));
+  double best_rise = 0, best_run = 1;  // the steepest leg so far as rise / run
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    const Vec3 d = path[j + 1] - path[j];
+    const double rise = std::fabs(d.z()), run = std::hypot(d.x(), d.y());
+    if (rise * best_run > best_rise * run) {
+      best_rise = rise;
+      best_run = run;
+    }
+  }
+  pitch = std::atan2(best_rise, best_run);
+}
+
+}  // namespace
+
+const char* to_string(ViolationKind kind) {
+  switch (kind) {
+    case ViolationKind::outside_bounds:
+      return "outside_bounds";
+    case ViolationKind::altitude_band:
+      return "altitude_band";
+    case ViolationKind::threat_collision:
+      return "threat_collision";
+    case ViolationKind::terrain_collision:
+      return "terrain_collision";
+  }
+  return "unknown";
+}
+
+SafetyReport assess_safety(const Scenario& s, const Waypoints& path, bool with_messages) {
+  SafetyReport r;
+  check_waypoints(s, path, r.violations);
+  r.min_threat_clearance = check_threats(s, path, r.violations);
+  r.min_terrain_clearance = check_terrain(s, path, r.violations);
+  if (with_messages) {
+    for (auto& v : r.violations) v.message = describe(v, s);
+  }
+  r.feasible = r.violations.empty();
+
+  constexpr double kToDeg = 180.0 / std::numbers::pi;
+  double max_yaw = 0, max_pitch = 0;
+  max_angles(path, max_yaw, max_pitch);
+  r.max_yaw_deg = max_yaw * kToDeg;
+  r.max_pitch_deg = max_pitch * kToDeg;
+  constexpr double kTolerance = 1e-9;  // degrees; a path exactly at its limit is within it
+  r.within_maneuver_limits = r.max_yaw_deg <= s.uav.max_yaw_deg + kTolerance &&
+                             r.max_pitch_deg <= s.uav.max_pitch_deg + kTolerance;
+  return r;
+}
+
+}  // namespace sprout

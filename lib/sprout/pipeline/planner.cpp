@@ -1,0 +1,112 @@
+#include "sprout/pipeline/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
+
+namespace sprout {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The smaller of two limits where 0 means "none".
+double tighter(double a, double b) {
+  if (a <= 0) return b;
+  if (b <= 0) return a;
+  return std::min(a, b);
+}
+
+}  // namespace
+
+std::string PlanResult::failure_reason() const {
+  if (found()) return {};
+  if (seed_stage.status == "failed") return "no feasible path: " + seed_stage.message;
+  const std::string in = " in " + std::to_string(seeding.iterations) + " iteration(s)";
+  const Candidate* least = seeding.best_infeasible.empty() ? nullptr : &seeding.best_infeasible[0];
+  if (!least) {
+    return "no feasible path: no path reached the target" + in +
+           (straight_line_hint.empty() ? "" : "; " + straight_line_hint);
+  }
+  const auto& violations = least->evaluation.safety.violations;
+  const std::string why = !violations.empty()                ? violations.front().message
+                          : !least->evaluation.fault.empty() ? least->evaluation.fault
+                                                             : "its cost is not finite";
+  return "no feasible path" + in + "; the least infeasible one is reported: " + why;
+}
+
+PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,
+                     const PlanRequest& request) {
+  if (!(request.time_limit >= 0)) throw InputError("--time-limit", "must be >= 0");
+  if (!(request.seed_time_share > 0 && request.seed_time_share <= 1)) {
+    throw InputError("seed_time_share", "must be in (0, 1]");
+  }
+  if (request.threads > kMaxRefineThreads) {
+    throw InputError("--threads", "must be between 0 (one per core) and 256");
+  }
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult out;
+
+  SeedRequest seeding = request.seeding;
+  seeding.threads = request.threads;
+  const double seed_share = refiner ? request.seed_time_share : 1.0;
+  seeding.budget.seconds = tighter(seeding.budget.seconds, request.time_limit * seed_share);
+  try {
+    out.seeding = seeder.seed(problem, seeding);
+  } catch (const InputError&) {
+    throw;  // a bad option or request: the user's to fix
+  } catch (const std::exception& e) {
+    out.seed_stage.status = "failed";
+    out.seed_stage.message = std::string("the seeder failed: ") + e.what();
+  }
+  out.seed_stage.seconds = seconds_since(started);
+  out.candidates = out.seeding.candidates;
+  if (!out.found() && out.seeding.best_infeasible.empty()) {
+    const Scenario& s = problem.scenario();
+    const Evaluation line = problem.objective->evaluate(straight_path(s, s.evaluation.samples));
+    for (const auto& v : line.safety.violations) {
+      out.straight_line_hint +=
+          (out.straight_line_hint.empty() ? "the straight start-target line fails: " : "; ") +
+          v.message;
+    }
+  }
+
+  if (refiner && out.found()) {
+    RefineBudget budget = request.refine_budget;
+    const double left = request.time_limit > 0 ? request.time_limit - seconds_since(started) : 0;
+    if (request.time_limit > 0 && left <= 0) {
+      out.refine_stage.status = "skipped";
+      out.refine_stage.message = "no time left for refinement within --time-limit";
+    } else {
+      const std::size_t n = out.candidates.size();
+      const std::size_t threads = refine_threads(*refiner, request.threads, n);
+      if (request.time_limit > 0) {
+        // Each thread takes the next candidate as it finishes one, so the refine stage lasts at
+        // most ceil(n / threads) candidates' budgets end to end (left / n with one thread).
+        const std::size_t rounds = (n + threads - 1) / threads;
+        budget.seconds = tighter(budget.seconds, left / static_cast<double>(rounds));
+      }
+      const auto refine_started = std::chrono::steady_clock::now();
+      try {
+        out.refinement = refiner->refine(problem, out.candidates, budget, threads);
+        if (!out.refinement->candidates.empty()) out.candidates = out.refinement->candidates;
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {
+        out.refine_stage.status = "failed";
+        out.refine_stage.message = std::string("the refiner failed; the seeds stand: ") + e.what();
+      }
+      out.refine_stage.seconds = seconds_since(refine_started);
+    }
+  } else if (refiner) {
+    out.refine_stage.status = "skipped";
+    out.refine_stage.message = "no feasible seed to refine";
+  }
+  out.seconds = seconds_since(started);
+  return out;
+}
+
+}  // namespace sprout

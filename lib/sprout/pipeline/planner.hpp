@@ -1,0 +1,52 @@
+#pragma once
+// One planning run as a user asks for it: seed candidates with a seeder, refine them with a
+// refiner (optional), all inside one wall-time limit. The command line, the Python module and
+// users' programs call this, so that every front end plans the same way.
+#include <optional>
+#include <string>
+
+#include "sprout/pipeline/refiner.hpp"
+#include "sprout/pipeline/seeder.hpp"
+
+namespace sprout {
+
+struct PlanRequest {
+  SeedRequest seeding;         // seed, the seeder's budget and k (its threads are `threads`)
+  RefineBudget refine_budget;  // per candidate
+  // The whole plan, seconds (0: none). When refining, the seeder may use at most
+  // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
+  double time_limit = 0;
+  double seed_time_share = 0.5;
+  // Threads of the seeding (SeedRequest::threads) and candidates refined at once (0: one per
+  // core; at most 256). The result does not depend on it (Refiner::refine).
+  std::size_t threads = 0;
+};
+
+// How one stage ended: "ok", "skipped" (for example no time left) or "failed" (it threw; the
+// stage before it stands).
+struct StageOutcome {
+  std::string status = "ok";
+  std::string message;
+  double seconds = 0;
+};
+
+struct PlanResult {
+  SeedResult seeding;                      // as the seeder returned it (candidates before refining)
+  std::optional<RefineResult> refinement;  // when a refiner ran
+  StageOutcome seed_stage, refine_stage;
+  std::vector<Candidate> candidates;  // the final ones, best exact Z first
+  double seconds = 0;                 // the whole plan
+  // When no path reached the target at all: why the straight start-target line fails, as a
+  // hint to what blocks the way (empty otherwise).
+  std::string straight_line_hint;
+  bool found() const { return !candidates.empty(); }
+  // "no feasible path..." and why, in one sentence (empty when found()).
+  std::string failure_reason() const;
+};
+
+// Never throws for a fault inside the seeder or refiner (it is reported in the stage outcome and
+// the best feasible path found so far is kept); throws InputError for impossible requests.
+PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,
+                     const PlanRequest& request);
+
+}  // namespace sprout

@@ -1,0 +1,58 @@
+#include "sprout/pipeline/refiner.hpp"
+
+#include <chrono>
+#include <optional>
+
+#include "sprout/base/input_error.hpp"
+#include "sprout/base/parallel_for.hpp"
+#include "sprout/pipeline/refine_acceptance.hpp"
+
+namespace sprout {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Refines one candidate into its slots. An InputError (the user's to fix) and whatever the
+// acceptance itself throws reach parallel_for, which rethrows them as a sequential loop would.
+void refine_slot(const Refiner& refiner, const Problem& problem, const Candidate& seed,
+                 const RefineBudget& budget, Candidate& kept, RefineReport& report) {
+  const auto started = Clock::now();
+  try {
+    kept = refiner.refine_one(problem, seed, budget, report);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // E.g. a user's cost term whose exact value() throws on the refined path: this candidate
+    // keeps its seed, the others are not disturbed.
+    report = RefineReport{};
+    report.status = "failure";
+    report.message = std::string("refinement failed: ") + e.what() + "; seed kept";
+    kept = accept_refinement(problem, seed, std::nullopt, report);
+  }
+  report.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+}
+
+}  // namespace
+
+std::size_t refine_threads(const Refiner& refiner, std::size_t threads, std::size_t candidates) {
+  return refiner.thread_safe() ? worker_count(threads, candidates) : 1;
+}
+
+RefineResult Refiner::refine(const Problem& problem, const std::vector<Candidate>& candidates,
+                             const RefineBudget& budget, std::size_t threads) const {
+  const auto started = Clock::now();
+  const std::size_t n = candidates.size();
+  RefineResult result;
+  // Pre-sized and written by index, so that no two threads touch the same element and the
+  // order does not depend on which thread finished first.
+  result.candidates.resize(n);
+  result.reports.resize(n);
+  parallel_for(n, refine_threads(*this, threads, n), [&](std::size_t i) {
+    refine_slot(*this, problem, candidates[i], budget, result.candidates[i], result.reports[i]);
+  });
+  rank_candidates(result.candidates);
+  result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  return result;
+}
+
+}  // namespace sprout

@@ -1,0 +1,43 @@
+#pragma once
+// The "ipopt" refiner: Ipopt's interior-point method on the B-spline's interior control points,
+// minimising the smooth surrogate Z with exact gradients and a limited-memory Hessian, subject to
+// feasibility as the smooth constraints g(path) <= 0 of PathConstraints and the scenario's box as
+// variable bounds (an absolute altitude band too: ipopt_formulation.hpp). Each candidate is
+// solved from its own control points; the best feasible point Ipopt visits replaces the seed only
+// by the acceptance rule (feasible and lower exact Z).
+#include "sprout/pipeline/refiner.hpp"
+
+namespace sprout::ipopt {
+
+struct IpoptRefinerOptions {
+  double tol = 1e-6;              // Ipopt's convergence tolerance
+  double margin = 0.5;            // extra clearance from threats and terrain in g, m
+  double threat_activation = 60;  // (threat, segment) pairs farther from the seed are dropped, m
+  bool maneuver_limits = false;   // also constrain yaw and pitch to the UAV's limits
+  // Stop when the best feasible point has not improved by 0.1 % in this many iterations (three
+  // times as many while it is no cheaper than the seed); 0: run until Ipopt's own test or the
+  // budget. The surrogate is only piecewise smooth, so Ipopt seldom meets tol and would otherwise
+  // spend the whole evaluation budget (about 2 s on paper) for the last 1 % of Z.
+  std::size_t stall_iterations = 6;
+};
+
+class IpoptRefiner final : public Refiner {
+ public:
+  explicit IpoptRefiner(IpoptRefinerOptions options = {});
+  // budget.iterations is Ipopt's max_iter (0: 3000); evaluations counts eval_f calls; both and
+  // seconds apply per candidate.
+  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
+                       RefineReport& report) const override;
+  // Every solve takes one process-wide lock (ipopt_solve.hpp: MUMPS is not reentrant), so
+  // threads would mostly wait for one another, and plan_path's share of --time-limit per
+  // candidate, larger with more threads, would overrun it: refine() runs them one by one.
+  bool thread_safe() const override { return false; }
+
+ private:
+  IpoptRefinerOptions options_;
+};
+
+// The registry entry "ipopt".
+RefinerInfo ipopt_info();
+
+}  // namespace sprout::ipopt

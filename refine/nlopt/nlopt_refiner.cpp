@@ -1,0 +1,217 @@
+#include "nlopt/nlopt_refiner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+
+#include "nlopt/nlopt_run.hpp"
+#include "sprout/objective/flat_objective.hpp"
+#include "sprout/objective/path_constraints.hpp"
+#include "sprout/pipeline/refine_acceptance.hpp"
+
+namespace sprout {
+namespace {
+
+struct Algorithm {
+  const char* name;  // NLopt's, without "NLOPT_"
+  bool gradient;
+  bool constrained;
+  const char* description;
+  bool ccsa() const {
+    return std::string_view(name) == "LD_MMA" || std::string_view(name) == "LD_CCSAQ";
+  }
+};
+
+constexpr Algorithm kAlgorithms[] = {
+    {"LD_SLSQP", true, true,
+     "NLopt SLSQP (sequential quadratic programming): the surrogate under the feasibility "
+     "constraints"},
+    {"LD_MMA", true, true,
+     "NLopt MMA (Svanberg's moving asymptotes, CCSA form): the surrogate under the feasibility "
+     "constraints"},
+    {"LD_CCSAQ", true, true,
+     "NLopt CCSAQ (CCSA with quadratic approximations): the surrogate under the feasibility "
+     "constraints"},
+    {"LD_LBFGS", true, false,
+     "NLopt L-BFGS: the surrogate with its smooth penalties, box bounds only"},
+    {"LN_COBYLA", false, true,
+     "NLopt COBYLA (derivative-free, linear approximations): the surrogate under the feasibility "
+     "constraints"},
+    {"LN_BOBYQA", false, false,
+     "NLopt BOBYQA (derivative-free, quadratic models): the surrogate with its smooth penalties, "
+     "box bounds only"},
+};
+
+const Algorithm& algorithm_named(const std::string& name) {
+  for (const Algorithm& a : kAlgorithms) {
+    if (name == a.name) return a;
+  }
+  throw std::invalid_argument("nlopt_refiner_info: no NLopt refiner for '" + name + "'");
+}
+
+std::vector<OptionSpec> options_for(const Algorithm& a) {
+  std::vector<OptionSpec> o = {
+      {"xtol_rel", "stop when a step changes every coordinate by less than this, relative",
+       OptionKind::real, 1e-6, 0, 1},
+      {"ftol_rel", "stop when a step changes the surrogate by less than this, relative",
+       OptionKind::real, 1e-9, 0, 1},
+  };
+  if (a.constrained) {
+    // 0.5 m over the hard radii and the terrain clearance, so that a path meeting the continuous
+    // constraints also passes the exact model's node checks.
+    o.push_back({"margin", "extra clearance the constraints demand from threats and terrain, m",
+                 OptionKind::real, 0.5, 0, 100});
+    o.push_back({"threat_activation",
+                 "constrain only the threat pairs, terrain and altitude rows of the starting "
+                 "spline within this of their limit, m",
+                 OptionKind::real, 60, 0, 1e5});
+    o.push_back({"maneuver_limits", "also constrain yaw and pitch to the UAV's limits",
+                 OptionKind::boolean, 0, 0, 1});
+    o.push_back({"constraint_tol", "violation each constraint may keep at the end, m or rad",
+                 OptionKind::real, 1e-6, 0, 1});
+  }
+  if (a.ccsa()) {
+    // NLopt's own 1e-14 can spend seconds on the dual problems of a few hundred constraints:
+    // measured on the paper scenario, 1e-8 cut MMA's slowest candidate from 15 s to 0.5 s and
+    // left the median Z as it was.
+    o.push_back({"dual_ftol_rel", "relative tolerance of the inner dual problem", OptionKind::real,
+                 1e-8, 1e-16, 1e-2});
+  }
+  if (!a.gradient) {
+    // NLopt's default first step spans a quarter of the box: far outside the seed's corridor.
+    o.push_back({"initial_step", "first trial step of each control point coordinate, m",
+                 OptionKind::real, 10, 0.01, 1000});
+  }
+  return o;
+}
+
+std::size_t objective_call_cap(const RefineBudget& b) {
+  if (b.evaluations == 0) return b.iterations;
+  if (b.iterations == 0) return b.evaluations;
+  return std::min(b.evaluations, b.iterations);
+}
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+}
+
+class NloptRefiner final : public Refiner {
+ public:
+  NloptRefiner(const Algorithm& algorithm, const OptionValues& o) : algorithm_(algorithm) {
+    settings_.algorithm = algorithm.name;
+    settings_.xtol_rel = o.real("xtol_rel");
+    settings_.ftol_rel = o.real("ftol_rel");
+    if (algorithm.constrained) {
+      constraint_options_.margin = o.real("margin");
+      constraint_options_.threat_activation = o.real("threat_activation");
+      constraint_options_.bound_activation = o.real("threat_activation");
+      constraint_options_.maneuver_limits = o.flag("maneuver_limits");
+      settings_.constraint_tol = o.real("constraint_tol");
+    }
+    if (algorithm.ccsa()) settings_.dual_ftol_rel = o.real("dual_ftol_rel");
+    if (!algorithm.gradient) settings_.initial_step = o.real("initial_step");
+  }
+
+  // Everything it touches is its own (the NLopt object, the flat objective, the constraints),
+  // so candidates may be refined on several threads at once.
+  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
+                       RefineReport& report) const override {
+    std::optional<Waypoints> refined;
+    std::string note;
+    try {
+      // The seed's own spline, however many control points it has: its samples are its path.
+      const FlatObjective flat(problem.objective, seed.control_points.size(),
+                               problem.spline.degree);
+      nlopt_detail::NloptTask task{
+          flat, nlopt_detail::nlopt_bounds(flat), nullptr, {}, flat.to_vector(seed.control_points)};
+      std::optional<PathConstraints> constraints;
+      if (algorithm_.constrained) {
+        ConstraintOptions options = constraint_options_;
+        // The threats near the spline the solver starts from (the candidate's path).
+        options.active_near = flat.path(task.x0.data());
+        constraints.emplace(problem.scenario(), problem.scenario().evaluation.samples,
+                            std::move(options));
+        task.constraints = &*constraints;
+        task.rows = nlopt_detail::nlopt_constraint_rows(*constraints, task.bounds);
+      }
+      nlopt_detail::NloptSettings settings = settings_;
+      settings.max_objective_calls = objective_call_cap(budget);
+      settings.seconds = budget.seconds;
+      const nlopt_detail::NloptOutcome out = nlopt_detail::run_nlopt(settings, std::move(task));
+      report.status = out.status;
+      report.iterations = report.evaluations = out.objective_calls;
+      if (out.fault.empty()) {
+        refined = pick(flat, out, note);
+      } else {
+        report.message = out.fault + "; seed kept";
+      }
+    } catch (const std::exception& e) {
+      report.status = "failure";
+      report.message = std::string("the refiner could not run: ") + e.what() + "; seed kept";
+    }
+    Candidate kept = seed;
+    try {
+      kept = accept_refinement(problem, seed, refined, report);
+    } catch (const std::exception& e) {  // the exact objective itself threw
+      report.status = "failure";
+      report.accepted = false;
+      report.after = seed.evaluation.total;
+      report.message = std::string("the exact evaluation threw: ") + e.what() + "; seed kept";
+      note.clear();
+    }
+    if (!note.empty()) report.message += " (" + note + ")";
+    return kept;
+  }
+
+ private:
+  // The better by exact Z of NLopt's final point and the best feasible point it visited: SLSQP
+  // may end on a worse or an infeasible point, a penalty method just inside a threat.
+  static std::optional<Waypoints> pick(const FlatObjective& flat,
+                                       const nlopt_detail::NloptOutcome& out, std::string& note) {
+    note = out.note;
+    const bool final_usable = !out.final_x.empty() && all_finite(out.final_x);
+    const double z_final = final_usable ? flat.objective().total(flat.path(out.final_x.data()))
+                                        : std::numeric_limits<double>::infinity();
+    if (out.best_feasible_x && out.best_feasible_z < z_final) {
+      note += std::string(note.empty() ? "" : "; ") +
+              "the best feasible iterate, not NLopt's final point, which is " +
+              (!final_usable            ? "not finite"
+               : std::isfinite(z_final) ? "costlier"
+                                        : "infeasible");
+      return flat.control_points(out.best_feasible_x->data());
+    }
+    if (final_usable) return flat.control_points(out.final_x.data());
+    return std::nullopt;
+  }
+
+  const Algorithm& algorithm_;
+  nlopt_detail::NloptSettings settings_;
+  ConstraintOptions constraint_options_;
+};
+
+}  // namespace
+
+std::vector<std::string> nlopt_algorithm_names() {
+  std::vector<std::string> names;
+  for (const Algorithm& a : kAlgorithms) names.emplace_back(a.name);
+  return names;
+}
+
+RefinerInfo nlopt_refiner_info(const std::string& algorithm) {
+  const Algorithm& a = algorithm_named(algorithm);
+  std::vector<std::string> capabilities = {a.gradient ? "gradient" : "derivative_free"};
+  if (a.constrained) capabilities.emplace_back("constraints");
+  return {std::string("nlopt:") + a.name, a.description, std::move(capabilities), options_for(a),
+          [&a](const OptionValues& o) -> std::unique_ptr<Refiner> {
+            return std::make_unique<NloptRefiner>(a, o);
+          }};
+}
+
+void register_nlopt_refiners(RefinerRegistry& registry) {
+  for (const std::string& name : nlopt_algorithm_names()) registry.add(nlopt_refiner_info(name));
+}
+
+}  // namespace sprout
