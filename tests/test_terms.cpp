@@ -7,6 +7,7 @@
 #include "scenario_fixtures.hpp"
 #include "sprout/objective/objective.hpp"
 #include "sprout/objective/standard_terms.hpp"
+#include "sprout/path/path_angles.hpp"
 
 using namespace sprout;
 using sprout::test::one_sphere;

@@ -1,9 +1,9 @@
 #pragma once
 // The plant-growth seeder: MaxIt growth runs (growth.hpp), each path smoothed and scored by the
 // exact Z, the best of each route kept (paper Fig. 7). `pgpp` and `mspgpp` are two presets of it
-// that differ only in the strategy switches: the paper's four (threat sphere, avoidance cone,
-// smoothing, multi-objective ranking) and sprout's danger shadow and route exploration
-// (docs/algorithms.md says which is whose).
+// that differ only in the seven strategy switches of Strategies: the paper's four (threat sphere,
+// avoidance cone, smoothing, multi-objective ranking), eq. 29's Bezier form of the smoothing, and
+// sprout's danger shadow and route exploration (docs/algorithms.md says which is whose).
 #include "growth.hpp"
 #include "sprout/pipeline/seed_recorder.hpp"
 #include "sprout/pipeline/seeder.hpp"

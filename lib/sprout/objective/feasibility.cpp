@@ -9,6 +9,7 @@
 #include "sprout/base/constants.hpp"
 #include "sprout/objective/standard_terms.hpp"
 #include "sprout/path/check_nodes.hpp"
+#include "sprout/path/path_angles.hpp"
 
 namespace sprout {
 namespace {

@@ -207,14 +207,14 @@ double PathConstraints::altitude_bound(const ConstraintInfo& c, const Waypoints&
   return alt - scenario_.altitude.max;
 }
 
-// The turn of path_angles.hpp; 0 (and no gradient) for a leg under 1e-9 m.
+// The yaw of path_angles.hpp; 0 (and no gradient) for a leg under 1e-9 m.
 double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
   const std::size_t j = c.index;
   const Vec2 k1(p[j].x() - p[j - 1].x(), p[j].y() - p[j - 1].y());
   const Vec2 k2(p[j + 1].x() - p[j].x(), p[j + 1].y() - p[j].y());
   double phi = 0;
   Vec2 g1, g2;
-  if (turn_angle(k1, k2, phi, g ? &g1 : nullptr, g ? &g2 : nullptr) && g) {
+  if (yaw_between(k1, k2, phi, g ? &g1 : nullptr, g ? &g2 : nullptr) && g) {
     put(g, 0, Vec3(-g1.x(), -g1.y(), 0));
     put(g, 1, Vec3(g1.x() - g2.x(), g1.y() - g2.y(), 0));
     put(g, 2, Vec3(g2.x(), g2.y(), 0));
@@ -224,7 +224,7 @@ double PathConstraints::yaw_limit(const ConstraintInfo& c, const Waypoints& p, d
 
 double PathConstraints::pitch_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const {
   Vec3 dtheta;
-  const double theta = climb_angle(p[c.index + 1] - p[c.index], g ? &dtheta : nullptr);
+  const double theta = leg_pitch(p[c.index + 1] - p[c.index], g ? &dtheta : nullptr);
   if (g) {
     put(g, 0, -dtheta);
     put(g, 1, dtheta);

@@ -59,9 +59,4 @@ class ManeuverTerm final : public CostTerm {
   SurrogateOptions options_;
 };
 
-// The turn angle at waypoint j (eq. 9, cost-model §4): 0 when a horizontal leg is shorter than
-// 1e-9 m. And the pitch of segment j (from P_j to P_j+1), with the Euclidean horizontal length.
-double yaw_angle(const Waypoints& path, std::size_t j);
-double pitch_angle(const Waypoints& path, std::size_t j);
-
 }  // namespace sprout

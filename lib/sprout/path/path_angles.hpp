@@ -1,17 +1,22 @@
 #pragma once
-// Yaw and pitch with their gradients, in the smooth forms the surrogate and the constraints use.
-// (The exact Z4 keeps the cost model's arccos: standard_terms.hpp yaw_angle / pitch_angle.)
+// Yaw and pitch (paper eq. 9, cost-model §4): at a waypoint of a path, as the exact Z4 and the
+// feasibility check read them, and between two legs with their gradients, as the surrogate and
+// the refiners' constraints use them. One formula for both: eq. 9's arccos computed as atan2,
+// the same angle, but exact where the arccos form loses it to rounding (a straight line's
+// cosine rounds to 1 - 1 ulp, whose arccos is 1.5e-8 rad rather than 0) and without its
+// infinite slope at 0.
 #include <cmath>
+#include <cstddef>
 
 #include "sprout/base/types.hpp"
 
 namespace sprout {
 
-// The turn between horizontal legs k1 (into the waypoint) and k2 (out of it), as
-// atan2(|k1 x k2|, k1 . k2): the arccos of eq. 9 without its infinite slope at 0. Writes the
-// gradients with respect to k1 and k2 when asked. A leg shorter than 1e-9 m has no heading: the
-// turn is 0 with no gradient, and the function returns false.
-inline bool turn_angle(const Vec2& k1, const Vec2& k2, double& phi, Vec2* d_k1, Vec2* d_k2) {
+// The yaw between horizontal legs k1 (into the waypoint) and k2 (out of it), as
+// atan2(|k1 x k2|, k1 . k2). Writes the gradients with respect to k1 and k2 when asked. A leg
+// shorter than 1e-9 m has no heading: the yaw is 0 with no gradient, and the function returns
+// false.
+inline bool yaw_between(const Vec2& k1, const Vec2& k2, double& phi, Vec2* d_k1, Vec2* d_k2) {
   phi = 0;
   if (k1.norm() < 1e-9 || k2.norm() < 1e-9) return false;
   const double c = k1.x() * k2.y() - k1.y() * k2.x(), d = k1.dot(k2);
@@ -28,7 +33,7 @@ inline bool turn_angle(const Vec2& k1, const Vec2& k2, double& phi, Vec2* d_k1, 
 
 // The pitch of a leg d, atan2(|dz|, horizontal length) (eq. 9 with the Euclidean horizontal
 // length), and its gradient with respect to d when asked (zero for a zero-length leg).
-inline double climb_angle(const Vec3& d, Vec3* d_d) {
+inline double leg_pitch(const Vec3& d, Vec3* d_d) {
   const double h = std::hypot(d.x(), d.y());
   const double theta = std::atan2(std::fabs(d.z()), h);
   if (d_d) {
@@ -41,6 +46,22 @@ inline double climb_angle(const Vec3& d, Vec3* d_d) {
     }
   }
   return theta;
+}
+
+// The yaw at interior waypoint j of a path, between its horizontal legs in and out (0 when one
+// is shorter than 1e-9 m).
+inline double yaw_angle(const Waypoints& p, std::size_t j) {
+  const Vec2 k1(p[j].x() - p[j - 1].x(), p[j].y() - p[j - 1].y());
+  const Vec2 k2(p[j + 1].x() - p[j].x(), p[j + 1].y() - p[j].y());
+  double phi = 0;
+  yaw_between(k1, k2, phi, nullptr, nullptr);
+  return phi;
+}
+
+// The pitch of segment j (from P_j to P_j+1), with the Euclidean horizontal length.
+inline double pitch_angle(const Waypoints& p, std::size_t j) {
+  const Vec3 d = p[j + 1] - p[j];
+  return std::atan2(std::fabs(d.z()), std::hypot(d.x(), d.y()));
 }
 
 }  // namespace sprout

@@ -63,7 +63,6 @@ class PathProblem {
   // sprout's side.
   Form form() const { return form_; }
   const PathModel& model() const { return *model_; }
-  std::shared_ptr<const PathModel> shared_model() const { return model_; }
   // The same problem in another form, sharing the model.
   PathProblem with_form(Form form) const;
   Waypoints control_points(const pagmo::vector_double& x) const;

@@ -28,7 +28,6 @@ class RunTracker {
   void schedule(std::size_t per_iteration, std::size_t boundaries);
   // Ends the running iteration (recorded in the history) if it evaluated anything.
   void end_iteration();
-  std::size_t in_iteration() const { return in_iteration_; }
 
   // The fitness of x in the problem's form; the path is scored exactly once by the recorder.
   pagmo::vector_double fitness(const pagmo::vector_double& x);
