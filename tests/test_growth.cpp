@@ -10,9 +10,9 @@
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/growth.hpp"
 #include "plant_growth/light_field.hpp"
-#include "plant_growth/obstacle_model.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/objective/feasibility.hpp"
+#include "sprout/path/obstacle_model.hpp"
 
 using namespace sprout;
 using namespace sprout::plant_growth;

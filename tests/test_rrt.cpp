@@ -7,18 +7,18 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant_growth/obstacle_model.hpp"
 #include "rrt/rrt_seeder.hpp"
 #include "rrt/rrt_tree.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/objective/feasibility.hpp"
 #include "sprout/path/bspline.hpp"
+#include "sprout/path/obstacle_model.hpp"
 #include "sprout/pipeline/seed_recorder.hpp"
 #include "sprout/pipeline/smoothed_offer.hpp"
 
 using namespace sprout;
 using namespace sprout::rrt;
-using plant_growth::ObstacleModel;
+using sprout::ObstacleModel;
 
 namespace {
 

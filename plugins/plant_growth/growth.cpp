@@ -12,7 +12,7 @@
 
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/light_field.hpp"
-#include "plant_growth/obstacle_model.hpp"
+#include "sprout/path/obstacle_model.hpp"
 
 namespace sprout::plant_growth {
 namespace {

@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "plant_growth/cube_lattice.hpp"
-#include "plant_growth/obstacle_model.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
+#include "sprout/path/obstacle_model.hpp"
 #include "sprout/scenario/scenario.hpp"
 
 namespace sprout::plant_growth {

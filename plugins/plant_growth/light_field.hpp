@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "plant_growth/cube_lattice.hpp"
-#include "plant_growth/obstacle_model.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
+#include "sprout/path/obstacle_model.hpp"
 
 namespace sprout::plant_growth {
 

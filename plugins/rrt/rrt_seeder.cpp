@@ -19,7 +19,7 @@ RrtSeeder::RrtSeeder(RrtParams params, bool smoothing) : params_(params), smooth
 // stream: the same request seed repeats every tree.
 SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) const {
   const Scenario& s = problem.scenario();
-  const plant_growth::ObstacleModel obstacles(s, /*threat_sphere=*/true);
+  const ObstacleModel obstacles(s, /*threat_sphere=*/true);
   SeedRecorder recorder(problem, request);
   Rng rng(request.seed);
   while (recorder.may_continue()) {

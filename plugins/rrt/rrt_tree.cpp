@@ -50,7 +50,7 @@ Waypoints path_to_root(const RrtTree& tree, std::size_t leaf) {
 
 }  // namespace
 
-RrtTree build_tree(const Scenario& scenario, const plant_growth::ObstacleModel& obstacles,
+RrtTree build_tree(const Scenario& scenario, const ObstacleModel& obstacles,
                    const RrtParams& params, Rng& rng) {
   if (!(params.step > 0) || !std::isfinite(params.step)) {
     throw std::invalid_argument("rrt: step must be positive and finite");

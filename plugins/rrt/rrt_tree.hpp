@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "plant_growth/obstacle_model.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
+#include "sprout/path/obstacle_model.hpp"
 #include "sprout/scenario/scenario.hpp"
 
 namespace sprout::rrt {
@@ -31,7 +31,7 @@ struct RrtTree {
 // tree, the one to the target included, passed obstacles.segment_clear, so it is at most `step`
 // long and clear node by node at the scenario's threat_step. Throws std::invalid_argument when
 // step is not positive and finite, max_samples is 0, or goal_bias is outside [0, 1].
-RrtTree build_tree(const Scenario& scenario, const plant_growth::ObstacleModel& obstacles,
+RrtTree build_tree(const Scenario& scenario, const ObstacleModel& obstacles,
                    const RrtParams& params, Rng& rng);
 
 }  // namespace sprout::rrt

@@ -1,14 +1,14 @@
 #pragma once
-// The obstacle model of one growth run: which radius makes a threat solid (R_o for PGPP, the
-// threat sphere's R_hard for MSPGPP, eq. 18) and the clearance tests that the light field and the
-// growth step share, so that both see the same obstacles.
+// The obstacle model of one planning run: which radius makes a threat solid (R_o for PGPP, the
+// threat sphere's R_hard for MSPGPP, eq. 18) and the clearance tests that a seeder's steps share:
+// the plant-growth light field and growth step, and RRT's tree, see the same obstacles.
 #include <cstddef>
 #include <vector>
 
 #include "sprout/base/types.hpp"
 #include "sprout/scenario/scenario.hpp"
 
-namespace sprout::plant_growth {
+namespace sprout {
 
 class ObstacleModel {
  public:
@@ -40,4 +40,4 @@ class ObstacleModel {
   std::vector<double> radius_;
 };
 
-}  // namespace sprout::plant_growth
+}  // namespace sprout

@@ -1,11 +1,11 @@
-#include "plant_growth/obstacle_model.hpp"
+#include "sprout/path/obstacle_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "sprout/path/check_nodes.hpp"
 
-namespace sprout::plant_growth {
+namespace sprout {
 
 ObstacleModel::ObstacleModel(const Scenario& scenario, bool threat_sphere) : scenario_(&scenario) {
   radius_.reserve(scenario.zones.size());
@@ -87,4 +87,4 @@ bool ObstacleModel::occluded(const Vec3& a, const Vec3& b) const {
   return false;
 }
 
-}  // namespace sprout::plant_growth
+}  // namespace sprout
