@@ -22,12 +22,15 @@ namespace {
 
 constexpr int kSeeds = 20;
 
+// The paper's growth: always toward the brightest cube.
 GrowthParams pgpp() {
-  return GrowthParams{};
+  GrowthParams p;
+  p.choice_pool = 1;
+  return p;
 }
 
 GrowthParams mspgpp() {
-  GrowthParams p;
+  GrowthParams p = pgpp();
   p.threat_sphere = true;
   p.avoidance_cone = true;
   return p;

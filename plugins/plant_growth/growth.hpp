@@ -38,8 +38,9 @@ struct GrowthParams {
   // extension, see docs/algorithms.md).
   bool danger_shadow = false;
   // The growth cube is drawn among this many brightest cubes (eq. 16 restricted to them); 1
-  // always takes the brightest. At most LightField::kBrightest (6).
-  std::size_t choice_pool = 1;
+  // always takes the brightest, as the paper does. At most LightField::kBrightest (6). 6 so that
+  // the runs of one seeding differ (docs/algorithms.md).
+  std::size_t choice_pool = 6;
 };
 
 struct GrowthOutcome {

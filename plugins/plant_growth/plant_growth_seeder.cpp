@@ -5,9 +5,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "plant_growth/light_patch.hpp"
+#include "plant_growth/plant_growth_options.hpp"
 #include "sprout/base/constants.hpp"
 #include "sprout/base/parallel_for.hpp"
 #include "sprout/path/bspline.hpp"
@@ -134,102 +137,36 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
 
 namespace {
 
-// The growth options, with the defaults this implementation settled on (docs/algorithms.md).
-std::vector<OptionSpec> growth_options() {
-  const GrowthParams d;
-  return {
-      {"search_radius", "radius d of the light search around a bud, m (eq. 13)", OptionKind::real,
-       d.search_radius, 5, 1000},
-      {"bond", "side of the light cubes, m (eq. 13)", OptionKind::real, d.bond, 1, 200},
-      {"step", "length of one growth, m", OptionKind::real, d.step, 1, 500},
-      {"k1", "weight of the phototropic pull toward the brightest cube (eq. 17)", OptionKind::real,
-       d.k1, 0, 100},
-      {"k2", "weight of the pull toward the target (eq. 17)", OptionKind::real, d.k2, 0, 100},
-      {"k3", "weight of the previous growth direction (eq. 17)", OptionKind::real, d.k3, 0, 100},
-      {"shadow_factor", "light kept by a cube whose view of the target a threat blocks",
-       OptionKind::real, d.shadow_factor, 0, 1},
-      {"branch_age", "growths between branching chances (step 3)", OptionKind::integer,
-       static_cast<double>(d.branch_age), 1, 10000},
-      {"branch_probability", "chance of a branch at each branching age (step 3)", OptionKind::real,
-       d.branch_probability, 0, 1},
-      {"max_age", "cycles a bud lives, growing or waiting (step 3)", OptionKind::integer,
-       static_cast<double>(d.max_age), 1, 100000},
-      {"max_buds", "live buds grown per cycle, brightest first", OptionKind::integer,
-       static_cast<double>(d.max_buds), 1, 10000},
-      {"choice_pool", "growth cube drawn among this many brightest cubes (1: the brightest)",
-       OptionKind::integer, 6, 1, 6},
-  };
-}
-
-std::vector<OptionSpec> all_options(const Strategies& preset) {
-  auto options = growth_options();
-  auto flag = [](const char* name, const char* text, bool on) {
-    return OptionSpec{name, text, OptionKind::boolean, on ? 1.0 : 0.0, 0, 1};
-  };
-  options.push_back(flag("threat_sphere", "obstacles grow to their threat sphere (eq. 18)",
-                         preset.threat_sphere));
-  options.push_back(flag("avoidance_cone", "turn growth out of the obstacle cone (eqs. 19-28)",
-                         preset.avoidance_cone));
-  options.push_back(
-      flag("danger_shadow", "dim the light inside danger zones (extension)", preset.danger_shadow));
-  options.push_back(flag("smoothing", "smooth each grown path (§III-D)", preset.smoothing));
-  options.push_back(
-      flag("bezier", "smooth by eq. 29's Bezier curve, not the B-spline", preset.bezier));
-  options.push_back(flag("multi_objective", "rank paths by the exact Z, not by length (eq. 12)",
-                         preset.multi_objective));
-  options.push_back(
-      flag("explore_routes",
-           "four runs in five are lit first from a light patch, to reach other routes "
-           "(extension)",
-           preset.explore_routes));
-  return options;
-}
-
-std::unique_ptr<Seeder> create_from(const OptionValues& o) {
-  GrowthParams g;
-  g.search_radius = o.real("search_radius");
-  g.bond = o.real("bond");
-  g.step = o.real("step");
-  g.k1 = o.real("k1");
-  g.k2 = o.real("k2");
-  g.k3 = o.real("k3");
-  g.shadow_factor = o.real("shadow_factor");
-  g.branch_age = static_cast<int>(o.integer("branch_age"));
-  g.branch_probability = o.real("branch_probability");
-  g.max_age = static_cast<int>(o.integer("max_age"));
-  g.max_buds = static_cast<std::size_t>(o.integer("max_buds"));
-  g.choice_pool = static_cast<std::size_t>(o.integer("choice_pool"));
-  Strategies st;
-  st.threat_sphere = o.flag("threat_sphere");
-  st.avoidance_cone = o.flag("avoidance_cone");
-  st.danger_shadow = o.flag("danger_shadow");
-  st.smoothing = o.flag("smoothing");
-  st.bezier = o.flag("bezier");
-  st.multi_objective = o.flag("multi_objective");
-  st.explore_routes = o.flag("explore_routes");
-  return std::make_unique<PlantGrowthSeeder>(g, st);
+// Both presets declare the same options; `create` sets every one, so it is the same for both.
+SeederInfo plant_growth_info(std::string name, std::string description,
+                             const PlantGrowthConfig& preset) {
+  const OptionTable<PlantGrowthConfig> table = plant_growth_options(preset);
+  return {std::move(name),
+          std::move(description),
+          {"multi_candidate", "uses_terrain", "stochastic"},
+          table.specs(),
+          [table](const OptionValues& o) -> std::unique_ptr<Seeder> {
+            const PlantGrowthConfig c = table.apply(o);
+            return std::make_unique<PlantGrowthSeeder>(c.growth, c.strategies);
+          }};
 }
 
 }  // namespace
 
 SeederInfo mspgpp_info() {
-  Strategies all{true, true, true, true, false, true, true};
-  return {"mspgpp",
-          "multi-strategy plant growth: the paper's MSPGPP (threat spheres, avoidance cone, "
-          "B-spline smoothing, paths ranked by Z) with sprout's danger shadow, choice pool and "
-          "route exploration",
-          {"multi_candidate", "uses_terrain", "stochastic"},
-          all_options(all),
-          create_from};
+  return plant_growth_info(
+      "mspgpp",
+      "multi-strategy plant growth: the paper's MSPGPP (threat spheres, avoidance cone, "
+      "B-spline smoothing, paths ranked by Z) with sprout's danger shadow, choice pool and "
+      "route exploration",
+      mspgpp_preset());
 }
 
 SeederInfo pgpp_info() {
-  return {"pgpp",
-          "the original plant growth path planner (PGPP): raw growth, shortest path kept "
-          "(with sprout's choice pool)",
-          {"multi_candidate", "uses_terrain", "stochastic"},
-          all_options(Strategies{}),
-          create_from};
+  return plant_growth_info("pgpp",
+                           "the original plant growth path planner (PGPP): raw growth, shortest "
+                           "path kept (with sprout's choice pool)",
+                           pgpp_preset());
 }
 
 }  // namespace sprout::plant_growth
