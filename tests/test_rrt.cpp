@@ -126,7 +126,7 @@ TEST_CASE("rrt: one iteration is one tree build, its path smoothed, raw only whe
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     CAPTURE(seed);
     const SeedRequest request{seed, Budget{1, 0, 0}, 5};
-    const SeedResult r = RrtSeeder(RrtParams{}).seed(problem, request);
+    const SeedResult r = RrtSeeder().seed(problem, request);
     CHECK(r.iterations == 1);
     // The seeder splits one stream per build from the request seed: rebuild the first tree by
     // hand, and smooth it as the seeder should.
@@ -159,8 +159,8 @@ TEST_CASE("rrt: one iteration is one tree build, its path smoothed, raw only whe
 TEST_CASE("rrt: with smoothing off, the raw path is the candidate (the paper's comparison)") {
   const auto s = test::paper();
   const Problem problem{std::make_shared<const Objective>(s), SplineSpec{}};
-  const SeedResult r =
-      RrtSeeder(RrtParams{}, false).seed(problem, SeedRequest{5, Budget{1, 0, 0}, 5});
+  const SeedResult r = RrtSeeder({RrtParams{}, /*smoothing=*/false})
+                           .seed(problem, SeedRequest{5, Budget{1, 0, 0}, 5});
   Rng rng(5);
   Rng tree_rng = rng.split();
   const RrtTree tree = build_tree(*s, ObstacleModel(*s, true), RrtParams{}, tree_rng);

@@ -56,33 +56,27 @@ SeedResult GwoSeeder::seed(const Problem& problem, const SeedRequest& request) c
 
 namespace {
 
-std::vector<OptionSpec> gwo_options() {
-  const GwoParams d;
-  return {
-      {"pack_size", "wolves in the pack (paper §IV-B: 20)", OptionKind::integer,
-       static_cast<double>(d.pack_size), 3, 10000},
-      {"max_step",
-       "largest move of a control-point coordinate in one iteration, m (paper §IV-B: 30; 0: "
-       "unlimited)",
-       OptionKind::real, d.max_step, 0, 100000},
-  };
-}
-
 std::unique_ptr<Seeder> create_from(const OptionValues& o) {
-  GwoParams p;
-  p.pack_size = static_cast<std::size_t>(o.integer("pack_size"));
-  p.max_step = o.real("max_step");
-  return std::make_unique<GwoSeeder>(p);
+  return std::make_unique<GwoSeeder>(gwo_options().apply(o));
 }
 
 }  // namespace
+
+OptionTable<GwoParams> gwo_options() {
+  OptionTable<GwoParams> t;
+  t.integer("pack_size", &GwoParams::pack_size, 3, 10000, "wolves in the pack (paper §IV-B: 20)")
+      .real("max_step", &GwoParams::max_step, 0, 100000,
+            "largest move of a control-point coordinate in one iteration, m (paper §IV-B: 30; 0: "
+            "unlimited)");
+  return t;
+}
 
 SeederInfo gwo_info() {
   return {"gwo",
           "Grey Wolf Optimizer (the paper's GWO baseline): a pack led by its three best wolves "
           "searches the B-spline control points, ranked by Z",
           {"multi_candidate", "stochastic"},
-          gwo_options(),
+          gwo_options().specs(),
           create_from};
 }
 

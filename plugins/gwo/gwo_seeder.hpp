@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/seeder.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
 #include "wolf_pack.hpp"
@@ -34,6 +35,8 @@ class GwoSeeder final : public Seeder {
   Observer observer_;
 };
 
+// The options of "gwo", on GwoParams (its defaults are theirs).
+OptionTable<GwoParams> gwo_options();
 // The registry entry "gwo".
 SeederInfo gwo_info();
 

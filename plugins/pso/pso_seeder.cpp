@@ -59,46 +59,36 @@ SeedResult PsoSeeder::seed(const Problem& problem, const SeedRequest& request) c
 
 namespace {
 
-std::vector<OptionSpec> pso_options() {
-  const PsoParams d;
-  return {
-      {"swarm", "particles (paper: 500); each iteration scores every one", OptionKind::integer,
-       static_cast<double>(d.swarm), 2, 100000},
-      {"inertia", "inertia weight w of the first update (paper: 1)", OptionKind::real, d.inertia, 0,
-       2},
-      {"damping", "w is multiplied by this after every update (paper: 0.98)", OptionKind::real,
-       d.damping, 0, 1},
-      {"c1", "individual learning factor, pull toward the particle's best (paper: 1.5)",
-       OptionKind::real, d.c1, 0, 4},
-      {"c2", "social learning factor, pull toward the swarm's best (paper: 1.5)", OptionKind::real,
-       d.c2, 0, 4},
-      {"velocity_clamp", "largest step per update, fraction of the box extent per axis",
-       OptionKind::real, d.velocity_clamp, 0.001, 1},
-      {"init_jitter", "noise on each initial control point, fraction of the box extent",
-       OptionKind::real, d.init_jitter, 0, 1},
-  };
-}
-
 std::unique_ptr<Seeder> create_from(const OptionValues& o) {
-  PsoParams p;
-  p.swarm = static_cast<std::size_t>(o.integer("swarm"));
-  p.inertia = o.real("inertia");
-  p.damping = o.real("damping");
-  p.c1 = o.real("c1");
-  p.c2 = o.real("c2");
-  p.velocity_clamp = o.real("velocity_clamp");
-  p.init_jitter = o.real("init_jitter");
-  return std::make_unique<PsoSeeder>(p);
+  return std::make_unique<PsoSeeder>(pso_options().apply(o));
 }
 
 }  // namespace
+
+OptionTable<PsoParams> pso_options() {
+  using P = PsoParams;
+  OptionTable<P> t;
+  t.integer("swarm", &P::swarm, 2, 100000,
+            "particles (paper: 500); each iteration scores every one")
+      .real("inertia", &P::inertia, 0, 2, "inertia weight w of the first update (paper: 1)")
+      .real("damping", &P::damping, 0, 1,
+            "w is multiplied by this after every update (paper: 0.98)")
+      .real("c1", &P::c1, 0, 4,
+            "individual learning factor, pull toward the particle's best (paper: 1.5)")
+      .real("c2", &P::c2, 0, 4, "social learning factor, pull toward the swarm's best (paper: 1.5)")
+      .real("velocity_clamp", &P::velocity_clamp, 0.001, 1,
+            "largest step per update, fraction of the box extent per axis")
+      .real("init_jitter", &P::init_jitter, 0, 1,
+            "noise on each initial control point, fraction of the box extent");
+  return t;
+}
 
 SeederInfo pso_info() {
   return {"pso",
           "particle swarm over the B-spline's interior control points (the paper's PSO "
           "baseline), ranked by Z, infeasible particles by penalty",
           {"multi_candidate", "stochastic"},
-          pso_options(),
+          pso_options().specs(),
           create_from};
 }
 

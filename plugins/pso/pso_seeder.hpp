@@ -6,6 +6,7 @@
 // PSO candidate hands over to a refiner as it is; a clamped cubic B-spline is smooth whatever the
 // particle, so the swarm does not waste itself on zig-zags the maneuver term would punish; and the
 // dimension is fixed (3 (M-2)), which a swarm of vectors needs. Start and target are pinned.
+#include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/seeder.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
 
@@ -33,6 +34,8 @@ class PsoSeeder final : public Seeder {
   PsoParams params_;
 };
 
+// The options of "pso", on PsoParams (its defaults are theirs).
+OptionTable<PsoParams> pso_options();
 // The registry entry "pso".
 SeederInfo pso_info();
 

@@ -8,7 +8,7 @@
 
 namespace sprout::rrt {
 
-RrtSeeder::RrtSeeder(RrtParams params, bool smoothing) : params_(params), smoothing_(smoothing) {}
+RrtSeeder::RrtSeeder(RrtSeederParams params) : params_(params) {}
 
 // One iteration is one complete tree build from the start: a build that reaches the target offers
 // its path smoothed into a small B-spline, as MSPGPP's (smoothed_offer.hpp; a sampling planner's
@@ -24,8 +24,8 @@ SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) c
   Rng rng(request.seed);
   while (recorder.may_continue()) {
     Rng tree_rng = rng.split();
-    const RrtTree tree = build_tree(s, obstacles, params_, tree_rng);
-    if (tree.path && !(smoothing_ && std::isfinite(offer_smoothed(recorder, *tree.path)))) {
+    const RrtTree tree = build_tree(s, obstacles, params_.tree, tree_rng);
+    if (tree.path && !(params_.smoothing && std::isfinite(offer_smoothed(recorder, *tree.path)))) {
       recorder.offer_path(resample_by_arc_length(*tree.path, s.evaluation.samples));
     }
     recorder.end_iteration();
@@ -35,35 +35,35 @@ SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) c
 
 namespace {
 
-std::vector<OptionSpec> rrt_options() {
-  const RrtParams d;
-  return {
-      {"step", "longest tree edge, m (the paper's step size)", OptionKind::real, d.step, 1, 500},
-      {"max_samples", "samples one tree build may draw before it gives up", OptionKind::integer,
-       static_cast<double>(d.max_samples), 1, 1000000},
-      {"goal_bias", "chance that a sample is the target itself", OptionKind::real, d.goal_bias, 0,
-       1},
-      {"smoothing", "smooth each path into a small B-spline (off: the raw path, as the paper)",
-       OptionKind::boolean, 1, 0, 1},
-  };
+OptionTable<RrtParams> tree_options() {
+  OptionTable<RrtParams> t;
+  t.real("step", &RrtParams::step, 1, 500, "longest tree edge, m (the paper's step size)")
+      .integer("max_samples", &RrtParams::max_samples, 1, 1000000,
+               "samples one tree build may draw before it gives up")
+      .real("goal_bias", &RrtParams::goal_bias, 0, 1, "chance that a sample is the target itself");
+  return t;
 }
 
 std::unique_ptr<Seeder> create_from(const OptionValues& o) {
-  RrtParams p;
-  p.step = o.real("step");
-  p.max_samples = static_cast<std::size_t>(o.integer("max_samples"));
-  p.goal_bias = o.real("goal_bias");
-  return std::make_unique<RrtSeeder>(p, o.flag("smoothing"));
+  return std::make_unique<RrtSeeder>(rrt_options().apply(o));
 }
 
 }  // namespace
+
+OptionTable<RrtSeederParams> rrt_options() {
+  OptionTable<RrtSeederParams> t;
+  t.include(&RrtSeederParams::tree, tree_options())
+      .flag("smoothing", &RrtSeederParams::smoothing,
+            "smooth each path into a small B-spline (off: the raw path, as the paper)");
+  return t;
+}
 
 SeederInfo rrt_info() {
   return {"rrt",
           "rapidly-exploring random tree (the paper's comparison): one tree per iteration, its "
           "path smoothed into a small B-spline (smoothing=off: the raw zigzag path)",
           {"multi_candidate", "uses_terrain", "stochastic"},
-          rrt_options(),
+          rrt_options().specs(),
           create_from};
 }
 
