@@ -82,43 +82,35 @@ Candidate IpoptRefiner::refine_one(const Problem& problem, const Candidate& seed
 
 namespace {
 
-std::vector<OptionSpec> ipopt_options() {
-  const IpoptRefinerOptions d;
-  return {
-      {"tol", "Ipopt's convergence tolerance (tol)", OptionKind::real, d.tol, 1e-12, 1},
-      {"margin", "extra clearance from threats and terrain in the constraints, m", OptionKind::real,
-       d.margin, 0, 1000},
-      {"threat_activation",
-       "constrain only the threat pairs, terrain and altitude rows within this of their limit "
-       "along the seed's path, m",
-       OptionKind::real, d.threat_activation, 0, 1e6},
-      {"maneuver_limits", "also constrain yaw and pitch to the UAV's limits", OptionKind::boolean,
-       d.maneuver_limits ? 1.0 : 0.0, 0, 1},
-      {"stall_iterations",
-       "stop when the best feasible point has not improved by 0.1 % in this many iterations (0: "
-       "never)",
-       OptionKind::integer, static_cast<double>(d.stall_iterations), 0, 100000},
-  };
-}
-
 std::unique_ptr<Refiner> create_from(const OptionValues& o) {
-  IpoptRefinerOptions p;
-  p.tol = o.real("tol");
-  p.margin = o.real("margin");
-  p.threat_activation = o.real("threat_activation");
-  p.maneuver_limits = o.flag("maneuver_limits");
-  p.stall_iterations = static_cast<std::size_t>(o.integer("stall_iterations"));
-  return std::make_unique<IpoptRefiner>(p);
+  return std::make_unique<IpoptRefiner>(ipopt_options().apply(o));
 }
 
 }  // namespace
+
+OptionTable<IpoptRefinerOptions> ipopt_options() {
+  using O = IpoptRefinerOptions;
+  OptionTable<O> t;
+  t.real("tol", &O::tol, 1e-12, 1, "Ipopt's convergence tolerance (tol)")
+      .real("margin", &O::margin, 0, 1000,
+            "extra clearance from threats and terrain in the constraints, m")
+      .real("threat_activation", &O::threat_activation, 0, 1e6,
+            "constrain only the threat pairs, terrain and altitude rows within this of their limit "
+            "along the seed's path, m")
+      .flag("maneuver_limits", &O::maneuver_limits,
+            "also constrain yaw and pitch to the UAV's limits")
+      .integer("stall_iterations", &O::stall_iterations, 0, 100000,
+               "stop when the best feasible point has not improved by 0.1 % in this many "
+               "iterations (0: never)");
+  return t;
+}
 
 RefinerInfo ipopt_info() {
   return {"ipopt",
           "Ipopt's interior-point method on the B-spline control points: surrogate Z with exact "
           "gradients, feasibility as smooth constraints, limited-memory Hessian",
           {"gradient", "constraints"},
-          ipopt_options(),
+          ipopt_options().specs(),
           create_from};
 }
 

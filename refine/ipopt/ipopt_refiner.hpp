@@ -5,6 +5,7 @@
 // variable bounds (an absolute altitude band too: ipopt_formulation.hpp). Each candidate is
 // solved from its own control points; the best feasible point Ipopt visits replaces the seed only
 // by the acceptance rule (feasible and lower exact Z).
+#include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/refiner.hpp"
 
 namespace sprout::ipopt {
@@ -37,6 +38,8 @@ class IpoptRefiner final : public Refiner {
   IpoptRefinerOptions options_;
 };
 
+// The options of "ipopt", on IpoptRefinerOptions (its defaults are theirs).
+OptionTable<IpoptRefinerOptions> ipopt_options();
 // The registry entry "ipopt".
 RefinerInfo ipopt_info();
 

@@ -52,40 +52,35 @@ const Algorithm& algorithm_named(const std::string& name) {
   throw std::invalid_argument("nlopt_refiner_info: no NLopt refiner for '" + name + "'");
 }
 
-std::vector<OptionSpec> options_for(const Algorithm& a) {
-  std::vector<OptionSpec> o = {
-      {"xtol_rel", "stop when a step changes every coordinate by less than this, relative",
-       OptionKind::real, 1e-6, 0, 1},
-      {"ftol_rel", "stop when a step changes the surrogate by less than this, relative",
-       OptionKind::real, 1e-9, 0, 1},
-  };
+// Which options an algorithm has: every one the tolerances, a constrained one the constraints',
+// MMA and CCSAQ their dual tolerance, a derivative-free one its first step.
+OptionTable<NloptRefinerOptions> options_for(const Algorithm& a) {
+  using O = NloptRefinerOptions;
+  OptionTable<O> t;
+  t.real("xtol_rel", &O::xtol_rel, 0, 1,
+         "stop when a step changes every coordinate by less than this, relative")
+      .real("ftol_rel", &O::ftol_rel, 0, 1,
+            "stop when a step changes the surrogate by less than this, relative");
   if (a.constrained) {
-    // 0.5 m over the hard radii and the terrain clearance, so that a path meeting the continuous
-    // constraints also passes the exact model's node checks.
-    o.push_back({"margin", "extra clearance the constraints demand from threats and terrain, m",
-                 OptionKind::real, 0.5, 0, 100});
-    o.push_back({"threat_activation",
-                 "constrain only the threat pairs, terrain and altitude rows of the starting "
-                 "spline within this of their limit, m",
-                 OptionKind::real, 60, 0, 1e5});
-    o.push_back({"maneuver_limits", "also constrain yaw and pitch to the UAV's limits",
-                 OptionKind::boolean, 0, 0, 1});
-    o.push_back({"constraint_tol", "violation each constraint may keep at the end, m or rad",
-                 OptionKind::real, 1e-6, 0, 1});
+    t.real("margin", &O::margin, 0, 100,
+           "extra clearance the constraints demand from threats and terrain, m")
+        .real("threat_activation", &O::threat_activation, 0, 1e5,
+              "constrain only the threat pairs, terrain and altitude rows of the starting "
+              "spline within this of their limit, m")
+        .flag("maneuver_limits", &O::maneuver_limits,
+              "also constrain yaw and pitch to the UAV's limits")
+        .real("constraint_tol", &O::constraint_tol, 0, 1,
+              "violation each constraint may keep at the end, m or rad");
   }
   if (a.ccsa()) {
-    // NLopt's own 1e-14 can spend seconds on the dual problems of a few hundred constraints:
-    // measured on the paper scenario, 1e-8 cut MMA's slowest candidate from 15 s to 0.5 s and
-    // left the median Z as it was.
-    o.push_back({"dual_ftol_rel", "relative tolerance of the inner dual problem", OptionKind::real,
-                 1e-8, 1e-16, 1e-2});
+    t.real("dual_ftol_rel", &O::dual_ftol_rel, 1e-16, 1e-2,
+           "relative tolerance of the inner dual problem");
   }
   if (!a.gradient) {
-    // NLopt's default first step spans a quarter of the box: far outside the seed's corridor.
-    o.push_back({"initial_step", "first trial step of each control point coordinate, m",
-                 OptionKind::real, 10, 0.01, 1000});
+    t.real("initial_step", &O::initial_step, 0.01, 1000,
+           "first trial step of each control point coordinate, m");
   }
-  return o;
+  return t;
 }
 
 std::size_t objective_call_cap(const RefineBudget& b) {
@@ -100,19 +95,19 @@ bool all_finite(const std::vector<double>& v) {
 
 class NloptRefiner final : public Refiner {
  public:
-  NloptRefiner(const Algorithm& algorithm, const OptionValues& o) : algorithm_(algorithm) {
+  NloptRefiner(const Algorithm& algorithm, const NloptRefinerOptions& o) : algorithm_(algorithm) {
     settings_.algorithm = algorithm.name;
-    settings_.xtol_rel = o.real("xtol_rel");
-    settings_.ftol_rel = o.real("ftol_rel");
+    settings_.xtol_rel = o.xtol_rel;
+    settings_.ftol_rel = o.ftol_rel;
     if (algorithm.constrained) {
-      constraint_options_.margin = o.real("margin");
-      constraint_options_.threat_activation = o.real("threat_activation");
-      constraint_options_.bound_activation = o.real("threat_activation");
-      constraint_options_.maneuver_limits = o.flag("maneuver_limits");
-      settings_.constraint_tol = o.real("constraint_tol");
+      constraint_options_.margin = o.margin;
+      constraint_options_.threat_activation = o.threat_activation;
+      constraint_options_.bound_activation = o.threat_activation;
+      constraint_options_.maneuver_limits = o.maneuver_limits;
+      settings_.constraint_tol = o.constraint_tol;
     }
-    if (algorithm.ccsa()) settings_.dual_ftol_rel = o.real("dual_ftol_rel");
-    if (!algorithm.gradient) settings_.initial_step = o.real("initial_step");
+    if (algorithm.ccsa()) settings_.dual_ftol_rel = o.dual_ftol_rel;
+    if (!algorithm.gradient) settings_.initial_step = o.initial_step;
   }
 
   // Everything it touches is its own (the NLopt object, the flat objective, the constraints),
@@ -200,13 +195,18 @@ std::vector<std::string> nlopt_algorithm_names() {
   return names;
 }
 
+OptionTable<NloptRefinerOptions> nlopt_options(const std::string& algorithm) {
+  return options_for(algorithm_named(algorithm));
+}
+
 RefinerInfo nlopt_refiner_info(const std::string& algorithm) {
   const Algorithm& a = algorithm_named(algorithm);
   std::vector<std::string> capabilities = {a.gradient ? "gradient" : "derivative_free"};
   if (a.constrained) capabilities.emplace_back("constraints");
-  return {std::string("nlopt:") + a.name, a.description, std::move(capabilities), options_for(a),
-          [&a](const OptionValues& o) -> std::unique_ptr<Refiner> {
-            return std::make_unique<NloptRefiner>(a, o);
+  const OptionTable<NloptRefinerOptions> table = options_for(a);
+  return {std::string("nlopt:") + a.name, a.description, std::move(capabilities), table.specs(),
+          [&a, table](const OptionValues& o) -> std::unique_ptr<Refiner> {
+            return std::make_unique<NloptRefiner>(a, table.apply(o));
           }};
 }
 

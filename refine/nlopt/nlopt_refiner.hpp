@@ -16,12 +16,37 @@
 #include <string>
 #include <vector>
 
+#include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/refiner.hpp"
 
 namespace sprout {
 
+// What the options of an "nlopt:<algorithm>" refiner set; each algorithm has those of
+// nlopt_options() only, and ignores the others.
+struct NloptRefinerOptions {
+  double xtol_rel = 1e-6;  // stop on a relative step in every coordinate below this
+  double ftol_rel = 1e-9;  // stop on a relative change of the surrogate below this
+  // Constrained algorithms. 0.5 m over the hard radii and the terrain clearance, so that a path
+  // meeting the continuous constraints also passes the exact model's node checks.
+  double margin = 0.5;
+  double threat_activation = 60;  // rows farther than this (m) from the starting spline are dropped
+  bool maneuver_limits = false;   // also constrain yaw and pitch
+  double constraint_tol = 1e-6;   // violation each constraint may keep at the end, m or rad
+  // MMA and CCSAQ. NLopt's own 1e-14 can spend seconds on the dual problems of a few hundred
+  // constraints: measured on the paper scenario, 1e-8 cut MMA's slowest candidate from 15 s to
+  // 0.5 s and left the median Z as it was.
+  double dual_ftol_rel = 1e-8;
+  // Derivative-free algorithms. NLopt's default first step spans a quarter of the box: far outside
+  // the seed's corridor.
+  double initial_step = 10;  // m
+};
+
 // The NLopt algorithms offered, by NLopt's name ("LD_SLSQP", ...), in registration order.
 std::vector<std::string> nlopt_algorithm_names();
+// The options of "nlopt:<algorithm>": the tolerances, those of the constraints for a constrained
+// algorithm, dual_ftol_rel for MMA and CCSAQ, initial_step for a derivative-free one. Throws
+// std::invalid_argument for an algorithm not offered.
+OptionTable<NloptRefinerOptions> nlopt_options(const std::string& algorithm);
 // The entry "nlopt:<algorithm>". Throws std::invalid_argument for an algorithm not offered.
 RefinerInfo nlopt_refiner_info(const std::string& algorithm);
 // Adds every entry of nlopt_algorithm_names().
