@@ -29,10 +29,23 @@ std::size_t planned_generations(const Budget& budget, std::size_t spent, std::si
 
 }  // namespace
 
+OptionTable<PopulationParams> population_options(const AlgorithmEntry& entry) {
+  OptionTable<PopulationParams> t;
+  t.integer("population", &PopulationParams::population, static_cast<double>(entry.min_population),
+            100000,
+            "individuals; iteration 1 scores them all, each later one is a generation of the "
+            "algorithm")
+      .flag("uniform_init", &PopulationParams::uniform_init,
+            "start from pagmo's uniform draw over the box instead of sprout's smooth detours");
+  return t;
+}
+
 PagmoSeeder::PagmoSeeder(const AlgorithmEntry& entry, OptionValues options)
-    : entry_(entry), options_(std::move(options)) {
+    : entry_(entry),
+      options_(std::move(options)),
+      population_(population_options(entry).apply(options_)) {
   // Refuse bad option combinations now (InputError), not in the middle of a run.
-  (void)entry_.make(options_, 1, 1);
+  (void)entry_.make(options_, {1, 1, population_.population});
 }
 
 SeedResult PagmoSeeder::seed(const Problem& problem, const SeedRequest& request) const {
@@ -40,15 +53,15 @@ SeedResult PagmoSeeder::seed(const Problem& problem, const SeedRequest& request)
   SeedRecorder recorder(problem, request);
   RunTracker tracker(recorder, path_problem);
   const pagmo::problem recorded{RecordedProblem(&tracker)};
-  const std::size_t size = static_cast<std::size_t>(options_.integer("population"));
-  const Start start = options_.flag("uniform_init") ? Start::uniform : Start::detours;
+  const std::size_t size = population_.population;
+  const Start start = population_.uniform_init ? Start::uniform : Start::detours;
 
   pagmo::population pop = initial_population(recorded, path_problem, size, start, request.seed);
   tracker.end_iteration();  // iteration 1: the initial population
   const unsigned seed = pagmo_seed(request.seed, 1);
 
   if (entry_.stepping == Stepping::per_generation) {
-    const pagmo::algorithm algorithm = entry_.make(options_, 1, seed);
+    const pagmo::algorithm algorithm = entry_.make(options_, {1, seed, size});
     while (recorder.may_continue()) {
       const std::size_t before = recorder.evaluations();
       pop = algorithm.evolve(pop);
@@ -64,7 +77,7 @@ SeedResult PagmoSeeder::seed(const Problem& problem, const SeedRequest& request)
     if (generations > 0) {
       tracker.schedule(per_gen, generations - 1);
       try {
-        entry_.make(options_, static_cast<unsigned>(generations), seed).evolve(pop);
+        entry_.make(options_, {static_cast<unsigned>(generations), seed, size}).evolve(pop);
       } catch (const StopRun&) {
         // The budget ended the run at an iteration boundary; the pool holds every candidate.
       }

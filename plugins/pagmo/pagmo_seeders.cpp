@@ -10,15 +10,7 @@ namespace {
 
 // Every pagmo seeder's options: the population and its start, then the algorithm's own.
 std::vector<OptionSpec> seeder_options(const AlgorithmEntry& entry) {
-  std::vector<OptionSpec> options = {
-      {"population",
-       "individuals; iteration 1 scores them all, each later one is a generation of the "
-       "algorithm",
-       OptionKind::integer, 20, static_cast<double>(entry.min_population), 100000},
-      {"uniform_init",
-       "start from pagmo's uniform draw over the box instead of sprout's smooth detours",
-       OptionKind::boolean, 0, 0, 1},
-  };
+  std::vector<OptionSpec> options = population_options(entry).specs();
   options.insert(options.end(), entry.options.begin(), entry.options.end());
   return options;
 }

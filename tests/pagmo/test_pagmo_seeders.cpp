@@ -6,6 +6,8 @@
 #include "cli_runner.hpp"
 #include "pagmo_fixtures.hpp"
 #include "sprout/base/input_error.hpp"
+#include "sprout/pagmo/algorithm_catalogue.hpp"
+#include "sprout/pagmo/pagmo_seeder.hpp"
 #include "sprout/pagmo/pagmo_seeders.hpp"
 
 using namespace sprout;
@@ -84,6 +86,31 @@ TEST_CASE("pagmo seeders: option combinations the algorithm refuses are input er
   o.assign("ker=30");  // more than the population of 20
   CHECK_THROWS_WITH_AS(r.create("pagmo:gaco", o), doctest::Contains("ker"), InputError);
   CHECK_THROWS_AS(r.default_options("pagmo:cmaes").assign("population=3"), InputError);
+}
+
+TEST_CASE("pagmo seeders: the options are the population's, then the algorithm's, declared once") {
+  const SeederRegistry r = pagmo_registry();
+  for (const pagmo_plugin::AlgorithmEntry& entry : pagmo_plugin::algorithm_catalogue()) {
+    const std::string name = "pagmo:" + entry.name;
+    CAPTURE(name);
+    const auto population = pagmo_plugin::population_options(entry);
+    std::vector<OptionSpec> expected = population.specs();
+    expected.insert(expected.end(), entry.options.begin(), entry.options.end());
+    const std::vector<OptionSpec>& listed = r.info(name).options;
+    REQUIRE(listed.size() == expected.size());
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      CHECK(listed[i].name == expected[i].name);
+      CHECK(listed[i].default_value == expected[i].default_value);
+      CHECK(listed[i].min == expected[i].min);
+      CHECK(listed[i].max == expected[i].max);
+    }
+    // The defaults listed are PopulationParams' own, and what a seeder with no --set is built of.
+    const pagmo_plugin::PopulationParams d;
+    const OptionValues defaults = r.default_options(name);
+    CHECK(population.values_of(population.apply(defaults)) == population.values_of(d));
+    CHECK(population.specs()[0].default_value == static_cast<double>(d.population));
+    CHECK_NOTHROW(entry.make(defaults, {1, 1, d.population}));
+  }
 }
 
 TEST_CASE("pagmo seeders: sprout plan and bench run them through the same pipeline") {

@@ -25,6 +25,14 @@ enum class Stepping {
   whole_run,
 };
 
+// What an algorithm is made for: the generations it runs, its seed, and the size of the population
+// it will evolve (GACO's archive must fit in it).
+struct AlgorithmRun {
+  unsigned generations = 1;
+  unsigned seed = 1;
+  std::size_t population = 0;
+};
+
 struct AlgorithmEntry {
   std::string name;  // registered as "pagmo:" + name
   std::string description;
@@ -33,9 +41,9 @@ struct AlgorithmEntry {
   double evaluations_per_individual = 1;  // per generation, in units of the population size
   std::size_t min_population = 2;
   std::vector<OptionSpec> options;  // the algorithm's own (the seeder adds population, init)
-  // The algorithm for `generations` generations with that seed; throws InputError (field
-  // "--set <option>") for a combination of options the algorithm refuses.
-  std::function<pagmo::algorithm(const OptionValues&, unsigned generations, unsigned seed)> make;
+  // The algorithm with those options (values made from `options`, perhaps with others) for that
+  // run; throws InputError (field "--set <option>") for a combination the algorithm refuses.
+  std::function<pagmo::algorithm(const OptionValues&, const AlgorithmRun&)> make;
 };
 
 // In the order `sprout list` shows them.
