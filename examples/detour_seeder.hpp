@@ -11,12 +11,19 @@
 #include <numbers>
 
 #include "sprout/base/rng.hpp"
+#include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/seed_recorder.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
 
+// What the seeder's options set, with their defaults.
+struct DetourParams {
+  double max_offset = 400;  // largest sideways bend, m
+  double jitter = 0.2;      // relative noise on each control point's bend
+};
+
 class DetourSeeder final : public sprout::Seeder {
  public:
-  DetourSeeder(double max_offset, double jitter) : max_offset_(max_offset), jitter_(jitter) {}
+  explicit DetourSeeder(DetourParams params = {}) : p_(params) {}
 
   sprout::SeedResult seed(const sprout::Problem& problem,
                           const sprout::SeedRequest& request) const override {
@@ -27,13 +34,14 @@ class DetourSeeder final : public sprout::Seeder {
     sprout::SeedRecorder recorder(problem, request);
     sprout::Rng rng(request.seed);
     while (recorder.may_continue()) {
-      const double offset = rng.uniform(-max_offset_, max_offset_);
+      const double offset = rng.uniform(-p_.max_offset, p_.max_offset);
       const double cruise = rng.uniform(s.altitude.min, s.bounds.max.z());
       sprout::Waypoints controls(m);
       for (std::size_t k = 0; k < m; ++k) {
         const double t = static_cast<double>(k) / static_cast<double>(m - 1);
         const double bend = std::sin(std::numbers::pi * t);  // 0 at both ends
-        sprout::Vec3 p = s.start + t * along + offset * bend * (1 + jitter_ * rng.normal()) * side;
+        sprout::Vec3 p =
+            s.start + t * along + offset * bend * (1 + p_.jitter * rng.normal()) * side;
         p.z() += (cruise - p.z()) * bend;
         controls[k] = p.cwiseMax(s.bounds.min).cwiseMin(s.bounds.max);
       }
@@ -46,19 +54,28 @@ class DetourSeeder final : public sprout::Seeder {
   }
 
  private:
-  double max_offset_, jitter_;
+  DetourParams p_;
 };
 
-// The registry entry: a name, a line of description, capabilities, named options with defaults
-// and ranges (what `--set name=value` sets), and the factory.
+// The options, each declared once: its name, the field it sets, its range and its help; the
+// default is the field's in DetourParams. `sprout list` shows them and `--set name=value` sets
+// them.
+inline sprout::OptionTable<DetourParams> detour_options() {
+  sprout::OptionTable<DetourParams> table;
+  table.real("max_offset", &DetourParams::max_offset, 0, 5000, "largest sideways bend, m")
+      .real("jitter", &DetourParams::jitter, 0, 1, "relative noise on each control point's bend");
+  return table;
+}
+
+// The registry entry: a name, a line of description, capabilities, the options and the factory,
+// which makes the seeder from the DetourParams the options set.
 inline sprout::SeederInfo detour_seeder_info() {
-  using sprout::OptionKind;
+  const auto table = detour_options();
   return {"detour",
           "random sideways detours at a random cruise altitude (an example seeder)",
           {"multi_candidate", "stochastic"},
-          {{"max_offset", "largest sideways bend, m", OptionKind::real, 400, 0, 5000},
-           {"jitter", "relative noise on each control point's bend", OptionKind::real, 0.2, 0, 1}},
-          [](const sprout::OptionValues& o) -> std::unique_ptr<sprout::Seeder> {
-            return std::make_unique<DetourSeeder>(o.real("max_offset"), o.real("jitter"));
+          table.specs(),
+          [table](const sprout::OptionValues& o) -> std::unique_ptr<sprout::Seeder> {
+            return std::make_unique<DetourSeeder>(table.apply(o));
           }};
 }
