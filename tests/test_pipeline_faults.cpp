@@ -54,14 +54,14 @@ class ThrowingRefiner final : public Refiner {
         refused_(refused),
         slsqp_(builtin_refiner_registry().create(
             "nlopt:LD_SLSQP", builtin_refiner_registry().default_options("nlopt:LD_SLSQP"))) {}
-  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
-                       RefineReport& report) const override {
+  RefineProposal propose(const Problem& problem, const Candidate& seed,
+                         const RefineBudget& budget) const override {
     if (std::isnan(refused_) || seed.evaluation.total == refused_) {
       if (fault_ == Fault::input_error) throw InputError("--set", "injected bad option");
       if (fault_ == Fault::not_std) throw 42;
       throw std::runtime_error("injected refiner fault");
     }
-    return slsqp_->refine_one(problem, seed, budget, report);
+    return slsqp_->propose(problem, seed, budget);
   }
 
  private:

@@ -10,7 +10,7 @@ namespace sprout::ipopt {
 namespace {
 
 // A point counts as feasible for the "best so far" when no constraint exceeds this; the exact
-// evaluation that accept_refinement makes has the final word.
+// evaluation that accept_proposal makes has the final word.
 constexpr double kFeasibleSlack = 1e-9;
 constexpr const char* kNotFinite =
     "the objective's surrogate or its gradient is not finite (NaN or infinity) at an iterate";

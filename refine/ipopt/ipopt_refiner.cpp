@@ -1,49 +1,27 @@
 #include "ipopt/ipopt_refiner.hpp"
 
-#include <optional>
 #include <string>
 
 #include "ipopt/ipopt_solve.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
-#include "sprout/pipeline/refine_acceptance.hpp"
 
 namespace sprout::ipopt {
-namespace {
-
-// Ipopt returns its last iterate, which may be infeasible (stopped early) or worse than a
-// feasible point it passed through. Of the two, the feasible one with the lower exact Z; if
-// neither is feasible, the last iterate, so that the report says why it was refused.
-std::optional<Waypoints> better_point(const FlatObjective& flat, const SolveOutcome& outcome) {
-  std::optional<Waypoints> chosen;
-  double chosen_z = 0;
-  for (const auto* x : {&outcome.best_feasible, &outcome.final_x}) {
-    if (!*x) continue;
-    const Evaluation e = flat.evaluate((*x)->data());
-    if (e.feasible && (!chosen || e.total < chosen_z)) {
-      chosen = flat.control_points((*x)->data());
-      chosen_z = e.total;
-    }
-  }
-  if (!chosen && outcome.final_x) chosen = flat.control_points(outcome.final_x->data());
-  return chosen;
-}
-
-}  // namespace
 
 IpoptRefiner::IpoptRefiner(IpoptRefinerOptions options) : options_(options) {}
 
-Candidate IpoptRefiner::refine_one(const Problem& problem, const Candidate& seed,
-                                   const RefineBudget& budget, RefineReport& report) const {
+RefineProposal IpoptRefiner::propose(const Problem& problem, const Candidate& seed,
+                                     const RefineBudget& budget) const {
   const Scenario& s = problem.scenario();
   const std::size_t m = seed.control_points.size();
   const int degree = problem.spline.degree;
+  RefineProposal proposal;
   if (m < 3 || m < static_cast<std::size_t>(degree) + 1) {
-    report.status = "failure";
-    report.message = "the candidate has " + std::to_string(m) +
-                     " control points, too few for a degree-" + std::to_string(degree) +
-                     " B-spline; seed kept";
-    return accept_refinement(problem, seed, std::nullopt, report);
+    proposal.status = "failure";
+    proposal.message = "the candidate has " + std::to_string(m) +
+                       " control points, too few for a degree-" + std::to_string(degree) +
+                       " B-spline";
+    return proposal;
   }
   const FlatObjective flat(problem.objective, m, degree);
 
@@ -68,16 +46,20 @@ Candidate IpoptRefiner::refine_one(const Problem& problem, const Candidate& seed
   settings.seed_z = seed.evaluation.total;
   const SolveOutcome outcome =
       solve(flat, constraints, flat.to_vector(seed.control_points), settings);
-  report.status = outcome.status;
-  report.iterations = outcome.iterations;
-  report.evaluations = outcome.evaluations;
-  if (outcome.failed) {
-    report.message = outcome.message + "; seed kept";
-    return accept_refinement(problem, seed, std::nullopt, report);
+  proposal.status = outcome.status;
+  proposal.message = outcome.message;
+  proposal.iterations = outcome.iterations;
+  proposal.evaluations = outcome.evaluations;
+  if (outcome.failed) return proposal;  // a callback failed: no point may be trusted
+  // Ipopt returns its last iterate, which may be infeasible (stopped early) or worse than a
+  // feasible point it passed through: both are offered, the last iterate first, so that when
+  // neither is feasible the report says why the last one was refused.
+  if (outcome.final_x)
+    proposal.points.push_back({flat.control_points(outcome.final_x->data()), ""});
+  if (outcome.best_feasible) {
+    proposal.points.push_back({flat.control_points(outcome.best_feasible->data()), ""});
   }
-  Candidate kept = accept_refinement(problem, seed, better_point(flat, outcome), report);
-  if (!outcome.message.empty()) report.message = outcome.message + "; " + report.message;
-  return kept;
+  return proposal;
 }
 
 namespace {

@@ -3,8 +3,8 @@
 // minimising the smooth surrogate Z with exact gradients and a limited-memory Hessian, subject to
 // feasibility as the smooth constraints g(path) <= 0 of PathConstraints and the scenario's box as
 // variable bounds (an absolute altitude band too: ipopt_formulation.hpp). Each candidate is
-// solved from its own control points; the best feasible point Ipopt visits replaces the seed only
-// by the acceptance rule (feasible and lower exact Z).
+// solved from its own control points; Ipopt's last iterate and the best feasible point it visits
+// are proposed, and the pipeline's acceptance rule decides (feasible and lower exact Z).
 #include "sprout/pipeline/refiner.hpp"
 
 namespace sprout::ipopt {
@@ -26,8 +26,8 @@ class IpoptRefiner final : public Refiner {
   explicit IpoptRefiner(IpoptRefinerOptions options = {});
   // budget.iterations is Ipopt's max_iter (0: 3000); evaluations counts eval_f calls; both and
   // seconds apply per candidate.
-  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
-                       RefineReport& report) const override;
+  RefineProposal propose(const Problem& problem, const Candidate& seed,
+                         const RefineBudget& budget) const override;
   // Every solve takes one process-wide lock (ipopt_solve.hpp: MUMPS is not reentrant), so
   // threads would mostly wait for one another, and plan_path's share of --time-limit per
   // candidate, larger with more threads, would overrun it: refine() runs them one by one.

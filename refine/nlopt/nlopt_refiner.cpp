@@ -1,8 +1,6 @@
 #include "nlopt/nlopt_refiner.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -10,7 +8,6 @@
 #include "nlopt/nlopt_run.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
-#include "sprout/pipeline/refine_acceptance.hpp"
 
 namespace sprout {
 namespace {
@@ -94,10 +91,6 @@ std::size_t objective_call_cap(const RefineBudget& b) {
   return std::min(b.evaluations, b.iterations);
 }
 
-bool all_finite(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
-}
-
 class NloptRefiner final : public Refiner {
  public:
   NloptRefiner(const Algorithm& algorithm, const OptionValues& o) : algorithm_(algorithm) {
@@ -117,10 +110,9 @@ class NloptRefiner final : public Refiner {
 
   // Everything it touches is its own (the NLopt object, the flat objective, the constraints),
   // so candidates may be refined on several threads at once.
-  Candidate refine_one(const Problem& problem, const Candidate& seed, const RefineBudget& budget,
-                       RefineReport& report) const override {
-    std::optional<Waypoints> refined;
-    std::string note;
+  RefineProposal propose(const Problem& problem, const Candidate& seed,
+                         const RefineBudget& budget) const override {
+    RefineProposal proposal;
     try {
       // The seed's own spline, however many control points it has: its samples are its path.
       const FlatObjective flat(problem.objective, seed.control_points.size(),
@@ -141,52 +133,29 @@ class NloptRefiner final : public Refiner {
       settings.max_objective_calls = objective_call_cap(budget);
       settings.seconds = budget.seconds;
       const nlopt_detail::NloptOutcome out = nlopt_detail::run_nlopt(settings, std::move(task));
-      report.status = out.status;
-      report.iterations = report.evaluations = out.objective_calls;
-      if (out.fault.empty()) {
-        refined = pick(flat, out, note);
-      } else {
-        report.message = out.fault + "; seed kept";
+      proposal.status = out.status;
+      proposal.iterations = proposal.evaluations = out.objective_calls;
+      if (!out.fault.empty()) {
+        proposal.message = out.fault;  // nothing the run produced may be trusted
+        return proposal;
+      }
+      proposal.message = out.note;
+      // NLopt's final point first, then the best feasible point it visited: SLSQP may end on a
+      // worse or an infeasible point, a penalty method just inside a threat.
+      proposal.points.push_back({flat.control_points(out.final_x.data()), "NLopt's final point"});
+      if (out.best_feasible_x) {
+        proposal.points.push_back(
+            {flat.control_points(out.best_feasible_x->data()), "the best feasible iterate"});
       }
     } catch (const std::exception& e) {
-      report.status = "failure";
-      report.message = std::string("the refiner could not run: ") + e.what() + "; seed kept";
+      proposal.points.clear();
+      proposal.status = "failure";
+      proposal.message = std::string("the refiner could not run: ") + e.what();
     }
-    Candidate kept = seed;
-    try {
-      kept = accept_refinement(problem, seed, refined, report);
-    } catch (const std::exception& e) {  // the exact objective itself threw
-      report.status = "failure";
-      report.accepted = false;
-      report.after = seed.evaluation.total;
-      report.message = std::string("the exact evaluation threw: ") + e.what() + "; seed kept";
-      note.clear();
-    }
-    if (!note.empty()) report.message += " (" + note + ")";
-    return kept;
+    return proposal;
   }
 
  private:
-  // The better by exact Z of NLopt's final point and the best feasible point it visited: SLSQP
-  // may end on a worse or an infeasible point, a penalty method just inside a threat.
-  static std::optional<Waypoints> pick(const FlatObjective& flat,
-                                       const nlopt_detail::NloptOutcome& out, std::string& note) {
-    note = out.note;
-    const bool final_usable = !out.final_x.empty() && all_finite(out.final_x);
-    const double z_final = final_usable ? flat.objective().total(flat.path(out.final_x.data()))
-                                        : std::numeric_limits<double>::infinity();
-    if (out.best_feasible_x && out.best_feasible_z < z_final) {
-      note += std::string(note.empty() ? "" : "; ") +
-              "the best feasible iterate, not NLopt's final point, which is " +
-              (!final_usable            ? "not finite"
-               : std::isfinite(z_final) ? "costlier"
-                                        : "infeasible");
-      return flat.control_points(out.best_feasible_x->data());
-    }
-    if (final_usable) return flat.control_points(out.final_x.data());
-    return std::nullopt;
-  }
-
   const Algorithm& algorithm_;
   nlopt_detail::NloptSettings settings_;
   ConstraintOptions constraint_options_;

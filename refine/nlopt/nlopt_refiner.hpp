@@ -2,9 +2,10 @@
 // Refiners backed by NLopt's local algorithms, registered as "nlopt:<algorithm>":
 //   constrained  (the surrogate under PathConstraints): LD_SLSQP, LD_MMA, LD_CCSAQ, LN_COBYLA;
 //   penalty form (the surrogate alone, bounds only):    LD_LBFGS, LN_BOBYQA.
-// Each candidate is refined from its own control points (multi-start over all candidates) and
-// passes through accept_refinement(), so a seed is replaced only by a feasible, cheaper path: the
-// better by exact Z of NLopt's final point and the best exactly-feasible point it visited.
+// Each candidate is refined from its own control points (multi-start over all candidates). The
+// refiner proposes NLopt's final point and the best exactly-feasible point it visited; the
+// pipeline takes the better by exact Z, and only if it is feasible and cheaper than the seed
+// (refine_acceptance.hpp).
 // Bounds: the scenario box, z narrowed to an absolute altitude band (nlopt_problem.hpp).
 // An objective that throws or turns non-finite ends the run with status "failure", the seed kept
 // and the reason in the message.

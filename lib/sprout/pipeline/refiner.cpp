@@ -1,7 +1,6 @@
 #include "sprout/pipeline/refiner.hpp"
 
 #include <chrono>
-#include <optional>
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/parallel_for.hpp"
@@ -12,23 +11,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Refines one candidate into its slots. An InputError (the user's to fix) and whatever the
-// acceptance itself throws reach parallel_for, which rethrows them as a sequential loop would.
+// Refines one candidate into its slots: the refiner proposes, accept_proposal() decides. An
+// InputError (the user's to fix) reaches parallel_for, which rethrows it as a sequential loop
+// would.
 void refine_slot(const Refiner& refiner, const Problem& problem, const Candidate& seed,
                  const RefineBudget& budget, Candidate& kept, RefineReport& report) {
   const auto started = Clock::now();
+  RefineProposal proposal;
   try {
-    kept = refiner.refine_one(problem, seed, budget, report);
+    proposal = refiner.propose(problem, seed, budget);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    // E.g. a user's cost term whose exact value() throws on the refined path: this candidate
-    // keeps its seed, the others are not disturbed.
-    report = RefineReport{};
-    report.status = "failure";
-    report.message = std::string("refinement failed: ") + e.what() + "; seed kept";
-    kept = accept_refinement(problem, seed, std::nullopt, report);
+    // E.g. a user's refiner that fails on one candidate: it keeps its seed, the others are not
+    // disturbed.
+    proposal = RefineProposal{};
+    proposal.status = "failure";
+    proposal.message = std::string("refinement failed: ") + e.what();
   }
+  kept = accept_proposal(problem, seed, proposal, report);
   report.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 }
 

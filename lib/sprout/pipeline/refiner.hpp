@@ -1,7 +1,8 @@
 #pragma once
 // The refiner interface: a local optimiser that polishes the seeders' candidates (their B-spline
-// control points) against the same objective, and returns the best by EXACT Z. A refined path
-// replaces its seed only when it is feasible and its exact Z is lower (refine_acceptance.hpp).
+// control points) against the same objective. A refiner only proposes; refine() scores every
+// proposed point by EXACT Z and keeps the seed unless one is feasible and cheaper
+// (refine_acceptance.hpp), so that no backend, built-in or a user's own, can make a path worse.
 #include <functional>
 #include <memory>
 #include <string>
@@ -20,14 +21,38 @@ struct RefineBudget {
   double seconds = 0;
 };
 
+// One point a solver offers for a candidate.
+struct ProposedPoint {
+  // A clamped B-spline of the problem's degree with the seed's number of control points, start
+  // and target pinned (FlatObjective::control_points turns a solver's vector into them).
+  Waypoints control_points;
+  // How the report calls it when it is taken over the solver's own answer (the first point),
+  // e.g. "the best feasible iterate"; empty: the report does not say which point was taken.
+  std::string name;
+};
+
+// What a refiner returns for one candidate: what its solver offers, not yet judged.
+struct RefineProposal {
+  // First the solver's own answer (its final point), then any other point it visited that may
+  // be better (e.g. the best feasible iterate: SLSQP may end on a point worse than one it passed,
+  // an interior method stopped early on an infeasible one). Empty when the run produced nothing
+  // to trust (a faulty objective, a failed solve): `message` then says why.
+  std::vector<ProposedPoint> points;
+  std::string status;  // the solver's status word, e.g. "success", "maxeval", "failure"
+  // How the solver stopped, when the status word does not say it all (e.g. "Ipopt stopped: the
+  // evaluation budget (2000) is spent"); the report's message leads with it.
+  std::string message;
+  std::size_t iterations = 0, evaluations = 0;
+};
+
 // What happened to one candidate.
 struct RefineReport {
   double before = 0;      // exact Z of the seed
-  double after = 0;       // exact Z of what the refiner returned for it (the seed's if rejected)
-  bool accepted = false;  // the refined path replaced the seed
+  double after = 0;       // exact Z of the kept path (the seed's if no proposal was accepted)
+  bool accepted = false;  // a proposed point replaced the seed
   std::string route_before, route_after;  // the seed's route and the kept path's (route.hpp)
-  std::string status;   // the solver's status word, e.g. "success", "maxeval", "failure"
-  std::string message;  // why, in a sentence (always set when not accepted)
+  std::string status;                     // the solver's status word (RefineProposal::status)
+  std::string message;                    // why, in a sentence (always set when not accepted)
   std::size_t iterations = 0, evaluations = 0;
   double seconds = 0;
 };
@@ -42,13 +67,14 @@ class Refiner {
  public:
   virtual ~Refiner() = default;
 
-  // One candidate from its own control points; fills `report` (but for `seconds`, which
-  // refine() measures) and returns the seed or its accepted refinement (refine_acceptance.hpp).
-  // Should not throw for a solver failure or a faulty objective; whatever it throws but an
-  // InputError, refine() reports as that candidate's failure with the seed kept.
-  virtual Candidate refine_one(const Problem& problem, const Candidate& seed,
-                               const RefineBudget& budget, RefineReport& report) const = 0;
-  // False when two refine_one() calls must not overlap (e.g. a solver with global state):
+  // What the solver offers for one candidate, from the seed's own control points, within
+  // `budget`. It scores nothing and decides nothing: refine() re-scores each point by exact Z and
+  // accepts the best feasible one only if it is cheaper than the seed. Should not throw for a
+  // solver failure or a faulty objective (return no points and say why in `message`); whatever
+  // it throws but an InputError, refine() reports as that candidate's failure with the seed kept.
+  virtual RefineProposal propose(const Problem& problem, const Candidate& seed,
+                                 const RefineBudget& budget) const = 0;
+  // False when two propose() calls must not overlap (e.g. a solver with global state):
   // refine() then runs the candidates one after another whatever `threads` asks.
   virtual bool thread_safe() const { return true; }
 
