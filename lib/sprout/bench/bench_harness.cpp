@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sprout/base/constants.hpp"
+#include "sprout/pipeline/planner.hpp"
 
 namespace sprout {
 namespace {
@@ -76,8 +77,14 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
       for (std::size_t r = 0; r < config.runs; ++r) {
         if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
         const std::uint64_t seed = config.first_seed + r;
-        const SeedResult s = seeders[k]->seed(
-            problem, SeedRequest{seed, config.budget, config.candidates, config.threads});
+        PlanRequest request;
+        request.seeding = SeedRequest{seed, config.budget, config.candidates, config.threads};
+        request.refine_budget = config.refine_budget;
+        request.threads = config.threads;
+        // One plan per run, as `sprout plan` makes it: the unrefined row is its seeding, the
+        // refined row its result, so both rows share one seeding.
+        const PlanResult plan = plan_path(problem, *seeders[k], config.refiner.get(), request);
+        const SeedResult& s = plan.seeding;
         BenchRun run;
         run.scenario = scenario->name;
         run.seeder = config.seeders[k];
@@ -88,27 +95,32 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
           run.best_path = s.candidates.front().path;
           run.route = s.candidates.front().route;
           run.routes = s.candidates.size();  // the pool holds one candidate per route
+        } else {
+          run.message = plan.failure_reason();
         }
+        run.seed_stage = plan.seed_stage;
         run.history = s.history;
         run.iterations = s.iterations;
         run.evaluations = s.evaluations;
         run.iterations_to_1pct = s.iterations_to_within(0.01);
-        run.seconds = s.seconds;
+        run.seconds = plan.seed_stage.seconds;
         if (config.refiner) {
           BenchRun refined = run;
           refined.seeder = config.seeders[k] + " + " + config.refiner_name;
-          if (s.found()) {
-            const RefineResult rr =
-                config.refiner->refine(problem, s.candidates, config.refine_budget, config.threads);
-            refined.best = rr.candidates.front().evaluation;
-            refined.best_path = rr.candidates.front().path;
-            refined.route = rr.candidates.front().route;
-            refined.refine_seconds = rr.seconds;
-            refined.seconds += rr.seconds;
-            for (const auto& rep : rr.reports) refined.evaluations += rep.evaluations;
+          refined.refine_stage = plan.refine_stage;
+          if (plan.refinement) {
+            refined.best = plan.candidates.front().evaluation;
+            refined.best_path = plan.candidates.front().path;
+            refined.route = plan.candidates.front().route;
+            for (const auto& rep : plan.refinement->reports) refined.evaluations += rep.evaluations;
             // The history is the seeding's; the refined cost is its last word.
             if (!refined.history.empty()) refined.history.back() = refined.best.total;
           }
+          if (plan.refine_stage.status == "failed") {
+            refined.message = "refinement failed: " + plan.refine_stage.message;
+          }
+          refined.refine_seconds = plan.refine_stage.seconds;
+          refined.seconds += plan.refine_stage.seconds;
           refined_runs.push_back(std::move(refined));
         }
         result.runs.push_back(std::move(run));

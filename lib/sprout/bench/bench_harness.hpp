@@ -1,12 +1,14 @@
 #pragma once
 // The comparison harness behind `sprout bench`: every seeder on every scenario for R seeds under
-// the same budget, with every run's figures kept (paper §IV-B, Table 5).
+// the same budget, with every run's figures kept (paper §IV-B, Table 5). Each run is one
+// plan_path(), so a bench run plans, fails and splits its time as `sprout plan` does.
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/pipeline/refiner.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
 
@@ -44,6 +46,11 @@ struct BenchRun {
   std::size_t iterations = 0, evaluations = 0, iterations_to_1pct = 0;
   double seconds = 0;         // seeding, plus refinement for a refined row
   double refine_seconds = 0;  // refinement alone
+  // How plan_path's stages ended (refine_stage: refined rows only), e.g. a seeder that threw.
+  StageOutcome seed_stage, refine_stage;
+  // Why the run found no feasible path (PlanResult::failure_reason()), or that its refinement
+  // failed; empty otherwise.
+  std::string message;
 };
 
 struct BenchSummary {
@@ -64,7 +71,9 @@ struct BenchResult {
 using BenchProgress =
     std::function<void(const std::string&, const std::string&, std::size_t, std::size_t)>;
 
-// Throws InputError naming the seeder or option when one is unknown.
+// Throws InputError naming the seeder or option when one is unknown, or for a request plan_path()
+// refuses. A seeder or refiner that fails in a run does not stop the bench: that run is reported
+// as plan_path() reports it (BenchRun::seed_stage, refine_stage, message).
 BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
                       const std::vector<OptionValues>& options, const BenchProgress& progress);
 

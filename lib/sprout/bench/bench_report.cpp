@@ -89,6 +89,8 @@ nlohmann::json bench_json(const BenchResult& r) {
               {"iterations_to_1pct", run.iterations_to_1pct},
               {"seconds", run.seconds},
               {"history", history}};
+    // As in plan's result JSON: why no path was found, or what went wrong on the way.
+    if (!run.message.empty()) j["message"] = run.message;
     if (run.feasible) {
       j["evaluation"] = evaluation_to_json(run.best);
       j["path"] = points_to_json(run.best_path);

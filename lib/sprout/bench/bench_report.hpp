@@ -16,7 +16,7 @@ std::string bench_markdown(const BenchResult& result);
 // One row per run: scenario, seeder, seed, feasible, Z, Z1..Z4, iterations, evaluations,
 // iterations_to_1pct, seconds.
 std::string bench_csv(const BenchResult& result);
-// Everything, histories and best paths included.
+// Everything, histories and best paths included, and a run's message when it has one.
 nlohmann::json bench_json(const BenchResult& result);
 // The median best Z per iteration, one line per seeder (Fig. 10), for one scenario.
 std::string bench_convergence_svg(const BenchResult& result, const std::string& scenario);
