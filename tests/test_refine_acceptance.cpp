@@ -40,7 +40,7 @@ class OfferingRefiner final : public Refiner {
   std::string message_;
 };
 
-class ThrowingRefiner final : public Refiner {
+class ThrowingProposer final : public Refiner {
  public:
   RefineProposal propose(const Problem&, const Candidate&, const RefineBudget&) const override {
     throw std::runtime_error("injected proposal fault");
@@ -52,7 +52,7 @@ const Problem& problem() {
   return paper;
 }
 
-PlanRequest small_request() {
+PlanRequest acceptance_request() {
   PlanRequest r;
   r.seeding = {4, {30, 0, 0}, 3};
   r.threads = 1;
@@ -62,7 +62,7 @@ PlanRequest small_request() {
 PlanResult plan_with(const Refiner* refiner) {
   const SeederRegistry seeders = builtin_seeder_registry();
   return plan_path(problem(), *seeders.create("mspgpp", seeders.default_options("mspgpp")), refiner,
-                   small_request());
+                   acceptance_request());
 }
 
 // The exact evaluation of the spline that `controls` stand for.
@@ -152,7 +152,7 @@ TEST_CASE("acceptance: a refiner that moves the start or the target keeps every 
 }
 
 TEST_CASE("acceptance: a refiner that throws, or proposes nothing, keeps every seed") {
-  const ThrowingRefiner throwing;
+  const ThrowingProposer throwing;
   const PlanResult thrown = plan_with(&throwing);
   check_seeds_kept(thrown, "refinement failed: injected proposal fault; seed kept");
   for (const auto& rep : thrown.refinement->reports) CHECK(rep.status == "failure");
