@@ -5,22 +5,14 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/io/scenario_io.hpp"
 
 namespace sprout::python {
 namespace {
 
-constexpr std::size_t kMaxSamples = 100000;  // as the scenario file's evaluation.samples
-
 PyScenario with_samples(Scenario s, std::optional<std::size_t> samples) {
-  if (samples) {
-    if (*samples < 2 || *samples > kMaxSamples) {
-      throw InputError("samples", "must be between 2 and " + std::to_string(kMaxSamples));
-    }
-    s.evaluation.samples = *samples;
-  }
+  if (samples) override_samples(s, *samples);
   return {std::make_shared<const Scenario>(std::move(s))};
 }
 

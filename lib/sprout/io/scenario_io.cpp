@@ -9,7 +9,6 @@ namespace sprout {
 namespace {
 
 // Limits that keep a typo from exhausting memory; each is named in its error message.
-constexpr double kMaxSamples = 100000;
 constexpr std::size_t kMaxThreats = 10000;
 // 10000 threats take about 1 MB of JSON; a parsed document costs ten times its text in memory.
 constexpr std::size_t kMaxScenarioBytes = 16 * 1024 * 1024;
@@ -85,8 +84,9 @@ void read_evaluation(JsonFields& f, EvaluationSpec& e) {
   JsonFields g(*v, f.child_path("evaluation"));
   if (auto n = g.optional_integer("samples")) {
     if (*n < 2) throw InputError(g.child_path("samples"), "must be at least 2");
-    if (static_cast<double>(*n) > kMaxSamples) {
-      throw InputError(g.child_path("samples"), "must be at most 100000 (the limit of samples)");
+    if (static_cast<double>(*n) > static_cast<double>(kMaxSamples)) {
+      throw InputError(g.child_path("samples"), "must be at most " + std::to_string(kMaxSamples) +
+                                                    " (the limit of samples)");
     }
     e.samples = static_cast<std::size_t>(*n);
   }
@@ -240,6 +240,13 @@ Scenario resolve_scenario(const std::string& file_or_name) {
   }
   throw InputError("scenario", "'" + file_or_name +
                                    "' is neither a file nor a built-in scenario (built-in: paper)");
+}
+
+void override_samples(Scenario& scenario, std::size_t samples) {
+  if (samples < 2 || samples > kMaxSamples) {
+    throw InputError("samples", "must be between 2 and " + std::to_string(kMaxSamples));
+  }
+  scenario.evaluation.samples = samples;
 }
 
 nlohmann::json scenario_to_json(const Scenario& s) {

@@ -28,6 +28,13 @@ nlohmann::json builtin_scenario_document(const std::string& name);
 // A file path, or the name of a built-in scenario. An existing file wins over a built-in name.
 Scenario resolve_scenario(const std::string& file_or_name);
 
+// The most waypoints N of a path (evaluation.samples), in a file or as an override.
+inline constexpr std::size_t kMaxSamples = 100000;
+
+// The scenario with N = samples waypoints per path, overriding its file; throws
+// InputError("samples", ...) outside [2, kMaxSamples].
+void override_samples(Scenario& scenario, std::size_t samples);
+
 // The scenario as a complete JSON document (every field, defaults written out).
 nlohmann::json scenario_to_json(const Scenario& scenario);
 
