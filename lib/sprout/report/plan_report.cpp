@@ -1,0 +1,72 @@
+#include "sprout/report/plan_report.hpp"
+
+#include <cstdio>
+
+namespace sprout {
+
+nlohmann::json weights_to_json(const Objective& objective) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& t : objective.terms()) j[t.term->name()] = t.weight;
+  return j;
+}
+
+PlanLabels plan_labels(const PlanSetup& setup, const PlanAssembly& assembly,
+                       const std::string& scenario) {
+  return {scenario,
+          setup.seeder,
+          assembly.refiner_method,
+          setup.seed,
+          assembly.seeder_options.to_json(),
+          assembly.refiner_options.to_json()};
+}
+
+nlohmann::json plan_report_json(const PlanResult& result, const PlanLabels& labels,
+                                const Objective& objective) {
+  nlohmann::json report = plan_result_to_json(result, labels);
+  report["weights"] = weights_to_json(objective);
+  return report;
+}
+
+std::string plan_method(const PlanLabels& labels) {
+  return labels.refiner == "none" ? labels.seeder : labels.seeder + " + " + labels.refiner;
+}
+
+std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
+  char line[640];
+  const std::string method = plan_method(labels);
+  const auto seed = static_cast<unsigned long long>(labels.seed);
+  if (r.found()) {
+    const Candidate& best = r.candidates.front();
+    const Evaluation& e = best.evaluation;
+    char origin[200];
+    if (!r.refinement) {
+      std::snprintf(origin, sizeof origin, "found at iteration %zu of %zu", best.iteration,
+                    r.seeding.iterations);
+    } else {
+      std::snprintf(origin, sizeof origin,
+                    "best seed Z %.2f; refined from the candidate of iteration %zu of %zu",
+                    r.seeding.candidates.front().evaluation.total, best.iteration,
+                    r.seeding.iterations);
+    }
+    // The route names every threat: on a long list the result JSON holds it.
+    const std::string route = best.route.empty()        ? "(no threats)"
+                              : best.route.size() <= 16 ? best.route
+                                                        : "in the result JSON";
+    std::snprintf(line, sizeof line,
+                  "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
+                  "threat %.2f, maneuver %.3f); route %s; %s; %zu candidate(s); %.3f s\n",
+                  method.c_str(), labels.scenario.c_str(), seed, e.total, e.term("length"),
+                  e.term("altitude"), e.term("threat"), e.term("maneuver"), route.c_str(), origin,
+                  r.candidates.size(), r.seconds);
+  } else {
+    std::snprintf(line, sizeof line, "%s on '%s' (seed %llu): %s; %.3f s\n", method.c_str(),
+                  labels.scenario.c_str(), seed, r.failure_reason().c_str(), r.seconds);
+  }
+  std::string text = line;
+  if (r.refine_stage.status != "ok") {
+    text += "refinement " + r.refine_stage.status + ": " + r.refine_stage.message + "\n";
+  }
+  return text;
+}
+
+}  // namespace sprout
