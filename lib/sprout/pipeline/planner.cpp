@@ -40,12 +40,12 @@ std::string PlanResult::failure_reason() const {
 
 PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,
                      const PlanRequest& request) {
-  if (!(request.time_limit >= 0)) throw InputError("--time-limit", "must be >= 0");
+  if (!(request.time_limit >= 0)) throw InputError("time_limit", "must be >= 0");
   if (!(request.seed_time_share > 0 && request.seed_time_share <= 1)) {
     throw InputError("seed_time_share", "must be in (0, 1]");
   }
   if (request.threads > kMaxRefineThreads) {
-    throw InputError("--threads", "must be between 0 (one per core) and 256");
+    throw InputError("threads", "must be between 0 (one per core) and 256");
   }
   const auto started = std::chrono::steady_clock::now();
   PlanResult out;
