@@ -2,7 +2,8 @@
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
 target_link_libraries(sprout PRIVATE sprout::sprout CLI11::CLI11 sprout_warnings)
-# pagmo:* seeders, `sprout pareto` (pagmo_loader.hpp). Shared: loaded on first use, not linked.
+# `sprout pareto` (pagmo_loader.hpp), pagmo:* seeders (through the library). Shared: loaded on
+# first use, not linked.
 if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)
   add_dependencies(sprout sprout_pagmo)
   # Its headers only: the table of the module's entry points (sprout/pagmo/pagmo_operations.hpp).

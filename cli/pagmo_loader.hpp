@@ -1,7 +1,7 @@
 #pragma once
-// sprout::pagmo for the command line, loaded on first use: only `sprout list`, `sprout pareto`
-// and a seeder that is not built in (pagmo:*) map pagmo, TBB and Boost.Serialization, which take
-// 27 ms of every start-up. Only with SPROUT_HAVE_PAGMO.
+// sprout::pagmo's Pareto fronts for `sprout pareto`, loaded on first use, since pagmo, TBB and
+// Boost.Serialization take 27 ms of every start-up. (Its seeders come through the library:
+// sprout/extension/pagmo_module.hpp.) Only with SPROUT_HAVE_PAGMO.
 #include "sprout/pagmo/pagmo_operations.hpp"
 
 namespace sprout::cli {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "seeder_setup.hpp"
+#include "sprout/extension/pagmo_module.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 
 namespace sprout::cli {
@@ -23,7 +23,9 @@ const PluginSet& load_plugins(const std::vector<std::string>& files) {
 namespace {
 
 SeederRegistry registry_with(bool pagmo, const std::vector<std::string>& plugins) {
-  SeederRegistry registry = cli_seeder_registry(pagmo);
+  SeederRegistry registry = builtin_seeder_registry();
+  // pagmo's module costs start-up time that a command using sprout's own seeders need not pay.
+  if (pagmo) add_pagmo_seeders(registry);
   load_plugins(plugins).add_seeders_to(registry);
   return registry;
 }

@@ -18,6 +18,12 @@ pybind11_add_module(sprout_python MODULE NO_EXTRAS ${SPROUT_PYTHON_SOURCES})
 set_target_properties(sprout_python PROPERTIES OUTPUT_NAME sprout
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(sprout_python PRIVATE sprout::sprout sprout_warnings)
+# pagmo:* seeders (sprout/extension/pagmo_module.hpp): loaded by a shared build, linked by a static.
+if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)
+  add_dependencies(sprout_python sprout_pagmo)
+elseif(TARGET sprout::pagmo)
+  target_link_libraries(sprout_python PRIVATE sprout::pagmo)
+endif()
 # Where tests find the module (PYTHONPATH) and the interpreter that can import it.
 set(SPROUT_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(SPROUT_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)

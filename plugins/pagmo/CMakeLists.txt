@@ -23,6 +23,9 @@ if(BUILD_SHARED_LIBS)
   # as a sprout module, from the folder of libsprout_core (sprout/base/module_loader.hpp).
   set_target_properties(sprout_pagmo PROPERTIES LIBRARY_OUTPUT_DIRECTORY
                         $<TARGET_FILE_DIR:sprout_core>)
+  # The library offers its seeders to every front end (lib/sprout/extension/pagmo_module.cpp).
+  target_compile_definitions(sprout_pipeline
+                             PRIVATE SPROUT_PAGMO_MODULE_FILE="$<TARGET_FILE_NAME:sprout_pagmo>")
 else()
   # Static: linked wherever it is used, and called directly.
   target_compile_definitions(sprout_pagmo PUBLIC SPROUT_PAGMO_LINKED)

@@ -1,6 +1,7 @@
 #include "sprout/pagmo/pagmo_operations.hpp"
 
 #include "sprout/base/module_loader.hpp"
+#include "sprout/extension/pagmo_module.hpp"
 #include "sprout/pagmo/pagmo_seeders.hpp"
 #include "sprout/pagmo/pareto_report.hpp"
 
@@ -15,4 +16,12 @@ sprout_pagmo_operations() {
       &p::pareto_paths_csv,       &p::pareto_scatter_svg,   &p::pareto_top_view_svg,
   };
   return &operations;
+}
+
+// What the library calls for pagmo's seeders (sprout/extension/pagmo_module.hpp).
+SPROUT_MODULE_VERSION(sprout_pagmo_add_seeders);
+
+extern "C" __attribute__((visibility("default"))) void sprout_pagmo_add_seeders(
+    sprout::SeederRegistry& registry) {
+  sprout::pagmo_plugin::register_pagmo_seeders(registry);
 }
