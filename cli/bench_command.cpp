@@ -7,11 +7,13 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "library_words.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/bench/bench_report.hpp"
 #include "sprout/io/scenario_io.hpp"
+#include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
 
@@ -70,12 +72,10 @@ void apply_settings(const std::vector<std::string>& settings,
 
 int run(const BenchOptions& o) {
   if (o.runs < 1 || o.runs > 10000) throw InputError("--runs", "must be between 1 and 10000");
-  if (o.iterations < 1 || o.iterations > 10000000) {
-    throw InputError("--iterations", "must be between 1 and 10000000");
-  }
-  if (o.threads > kMaxRefineThreads) {
-    throw InputError("--threads", "must be between 0 (one per core) and 256");
-  }
+  in_cli_words([&] {
+    validate_iterations(o.iterations);
+    validate_threads(o.threads);
+  });
   BenchConfig config;
   config.objective = [&o](std::shared_ptr<const Scenario> s) {
     return objective_with_plugins(std::move(s), o.plugins);
@@ -97,7 +97,7 @@ int run(const BenchOptions& o) {
   }
   if (o.refine != "none") {
     const RefinerRegistry refiners = builtin_refiner_registry();
-    config.refiner_name = refiner_name(o.refine);
+    config.refiner_name = resolve_refiner_alias(o.refine);
     config.refiner =
         refiners.create(config.refiner_name, refiners.default_options(config.refiner_name));
   }

@@ -1,6 +1,7 @@
 // `sprout eval SCENARIO --path FILE`: the exact cost and safety report of a given path, and the
 // same files `plan` writes for it (CSV, figure, mission files).
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "output.hpp"
@@ -12,6 +13,7 @@
 #include "sprout/io/evaluation_json.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/path/route.hpp"
+#include "sprout/report/plan_report.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -42,15 +44,15 @@ int run_eval(const EvalOptions& o) {
   report["scenario"] = scenario->name;
   report["waypoints"] = path.size();
   report["route"] = route_of(*scenario, path);
-  report["weights"] = weights_json(*objective);
+  report["weights"] = weights_to_json(*objective);
   if (o.exports.wants_mission() && !evaluation.feasible) {
     throw InputError(o.path_file.empty() ? "--straight" : "--path",
                      "the path is not feasible, so no mission file is written: " +
                          evaluation.safety.violations.front().message);
   }
-  nlohmann::json mission;
+  std::optional<MissionSummary> mission;
   std::vector<OutputFile> files = path_export_files(o.exports, *scenario, path, &mission);
-  if (!mission.is_null()) report["mission"] = mission;
+  if (mission) report["mission"] = mission_summary_json(*mission);
   if (!o.svg.empty()) {
     PlanFigureData figure;
     figure.title = "sprout eval: " + scenario->name;

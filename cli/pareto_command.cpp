@@ -10,10 +10,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "library_words.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/scenario_io.hpp"
+#include "sprout/pipeline/plan_setup.hpp"
 #ifdef SPROUT_HAVE_PAGMO
 #include "pagmo_loader.hpp"
 #endif
@@ -38,11 +40,7 @@ struct ParetoOptions {
 
 void check_options(const ParetoOptions& o) {
   if (o.out.empty()) throw InputError("--out", "a folder for the front's files is required");
-  if (o.degree < 1 || o.degree > 7) throw InputError("--degree", "must be between 1 and 7");
-  if (o.control_points < std::max<std::size_t>(3, static_cast<std::size_t>(o.degree) + 1) ||
-      o.control_points > 1000) {
-    throw InputError("--control-points", "must be between max(3, degree + 1) and 1000");
-  }
+  in_cli_words([&] { validate_spline(o.control_points, o.degree); });
   // The folder is made only once the front exists; refuse now what could not be written then.
   namespace fs = std::filesystem;
   fs::path dir = fs::absolute(o.out);

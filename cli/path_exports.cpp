@@ -7,6 +7,7 @@
 #include "sprout/mission/geo_frame.hpp"
 #include "sprout/mission/mission.hpp"
 #include "sprout/mission/mission_formats.hpp"
+#include "sprout/mission/mission_summary.hpp"
 #include "sprout/mission/path_thinning.hpp"
 
 namespace sprout::cli {
@@ -16,10 +17,6 @@ AltitudeFrame frame_of(const std::string& name) {
   if (name == "relative") return AltitudeFrame::relative;
   if (name == "amsl") return AltitudeFrame::amsl;
   throw InputError("--altitude-frame", "must be relative (above home) or amsl, got '" + name + "'");
-}
-
-nlohmann::json clearance_or_null(double metres) {
-  return std::isfinite(metres) ? nlohmann::json(metres) : nlohmann::json(nullptr);
 }
 
 }  // namespace
@@ -68,7 +65,8 @@ void check_outputs(const PathExportOptions& o, const Scenario& scenario, const s
 }
 
 std::vector<OutputFile> path_export_files(const PathExportOptions& o, const Scenario& scenario,
-                                          const Waypoints& path, nlohmann::json* report) {
+                                          const Waypoints& path,
+                                          std::optional<MissionSummary>* summary) {
   std::vector<OutputFile> files;
   if (!o.csv.empty()) files.push_back({"--csv", o.csv, path_csv(path)});
   if (!o.wants_mission()) return files;
@@ -79,17 +77,7 @@ std::vector<OutputFile> path_export_files(const PathExportOptions& o, const Scen
   if (!o.geojson.empty()) {
     files.push_back({"--geojson", o.geojson, geojson_text(mission, scenario.name)});
   }
-  if (report) {
-    *report = {{"waypoints", path.size()},
-               {"mission_waypoints", thinned.points.size()},
-               {"thin_tolerance_m", o.thin},
-               {"restored_for_safety", thinned.restored},
-               {"altitude_frame", o.altitude_frame},
-               {"feasible", thinned.safety.feasible},
-               {"min_threat_clearance", clearance_or_null(thinned.safety.min_threat_clearance)},
-               {"min_terrain_clearance", clearance_or_null(thinned.safety.min_terrain_clearance)},
-               {"home", {mission.home.lat_deg, mission.home.lon_deg, mission.home.alt_amsl}}};
-  }
+  if (summary) *summary = summarise_mission(path, thinned, o.thin, o.altitude_frame, mission);
   return files;
 }
 

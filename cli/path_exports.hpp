@@ -4,12 +4,12 @@
 // thinned to --thin metres and checked again with the exact evaluation.
 #include <CLI/CLI.hpp>
 
-#include <nlohmann/json.hpp>
-
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "output.hpp"
+#include "sprout/mission/mission_summary.hpp"
 #include "sprout/scenario/scenario.hpp"
 
 namespace sprout::cli {
@@ -34,11 +34,11 @@ void check_path_exports(const PathExportOptions& options, const Scenario& scenar
 void check_outputs(const PathExportOptions& options, const Scenario& scenario,
                    const std::string& out, const std::string& svg);
 
-// The files for `path`. `report` receives the mission's summary (waypoints before and after
+// The files for `path`. `summary` receives the mission's summary (waypoints before and after
 // thinning, the exact check of the thinned legs) when a mission file is asked for.
 std::vector<OutputFile> path_export_files(const PathExportOptions& options,
                                           const Scenario& scenario, const Waypoints& path,
-                                          nlohmann::json* report);
+                                          std::optional<MissionSummary>* summary);
 
 // x,y,z with a header, one waypoint a line, full precision.
 std::string path_csv(const Waypoints& path);

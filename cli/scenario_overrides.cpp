@@ -3,14 +3,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "library_words.hpp"
 #include "plugin_options.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/scenario_io.hpp"
 
 namespace sprout::cli {
 namespace {
-
-constexpr std::size_t kMaxSamples = 100000;  // as the scenario file's evaluation.samples
 
 double parse_weight(const std::string& text, const std::string& option) {
   std::size_t used = 0;
@@ -41,12 +40,7 @@ void add_scenario_overrides(CLI::App& command, ScenarioOverrides& o) {
 std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
                                               const ScenarioOverrides& o) {
   Scenario s = resolve_scenario(file_or_name);
-  if (o.samples != 0) {
-    if (o.samples < 2 || o.samples > kMaxSamples) {
-      throw InputError("--samples", "must be between 2 and " + std::to_string(kMaxSamples));
-    }
-    s.evaluation.samples = o.samples;
-  }
+  if (o.samples != 0) in_cli_words([&] { override_samples(s, o.samples); });
   return std::make_shared<const Scenario>(std::move(s));
 }
 
@@ -81,12 +75,6 @@ std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenar
     }
   }
   return objective;
-}
-
-nlohmann::json weights_json(const Objective& objective) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& t : objective.terms()) j[t.term->name()] = t.weight;
-  return j;
 }
 
 }  // namespace sprout::cli

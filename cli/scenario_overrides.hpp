@@ -4,7 +4,6 @@
 // N (--samples). They override the scenario file; the result JSON records the weights used.
 // --plugin libraries add their cost terms to the objective first, so --weight can set theirs too.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <memory>
 #include <string>
@@ -31,8 +30,5 @@ std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
 // applied. Throws InputError naming the option for an unknown term or a bad weight.
 std::shared_ptr<Objective> make_objective(std::shared_ptr<const Scenario> scenario,
                                           const ScenarioOverrides& overrides);
-
-// {"length": b1, ...}: the weights an objective uses, in its order.
-nlohmann::json weights_json(const Objective& objective);
 
 }  // namespace sprout::cli
