@@ -1,72 +1,41 @@
-// sprout.plan (the pipeline of `sprout plan`: plan_path, then plan_result_to_json), the seeder and
-// refiner names, and load_plugin.
+// sprout.plan (the pipeline of `sprout plan`: set up by the library's PlanSetup, plan_path, then
+// the library's report), the seeder and refiner names, and load_plugin.
 #include <pybind11/stl.h>
 
 #include <optional>
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
-#include "sprout/pipeline/planner.hpp"
+#include "sprout/extension/pagmo_module.hpp"
+#include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
-#include "sprout/report/plan_json.hpp"
+#include "sprout/report/plan_report.hpp"
 
 namespace sprout::python {
 namespace {
 
-struct PlanArguments {
-  std::string seeder, refiner;
-  std::uint64_t seed;
-  std::size_t iterations, evaluations, candidates, control_points;
-  int degree;
-  double time_limit;
-  std::size_t refine_evaluations;
-  double refine_time_limit;
-  std::size_t threads;
-};
-
-// The command line's ranges, named by the keyword argument.
-void check(const PlanArguments& a) {
-  if (a.iterations < 1 || a.iterations > 10000000) {
-    throw InputError("iterations", "must be between 1 and 10000000");
-  }
-  if (a.candidates < 1 || a.candidates > 100) {
-    throw InputError("candidates", "must be between 1 and 100");
-  }
-  if (a.degree < 1 || a.degree > 7) throw InputError("degree", "must be between 1 and 7");
-  if (a.control_points < std::max<std::size_t>(3, static_cast<std::size_t>(a.degree) + 1) ||
-      a.control_points > 1000) {
-    throw InputError("control_points", "must be between max(3, degree + 1) and 1000");
-  }
-  if (!(a.time_limit >= 0)) throw InputError("time_limit", "must be >= 0 (0: none)");
-  if (!(a.refine_time_limit >= 0)) throw InputError("refine_time_limit", "must be >= 0 (0: none)");
-  if (a.threads > kMaxRefineThreads) {
-    throw InputError("threads", "must be between 0 (one per core) and 256");
-  }
-}
-
-// {name: value} into a component's named options; a bool is on/off, a number its text.
-void assign(OptionValues& values, const std::optional<py::dict>& options, const char* field) {
+// {name: value} as option settings of `target`; a bool is on/off, a number its text.
+void add_settings(PlanSetup& setup, OptionSetting::Target target,
+                  const std::optional<py::dict>& options) {
   if (!options) return;
   for (const auto& [key, value] : *options) {
-    const std::string name = py::cast<std::string>(key);
     std::string text;
     if (py::isinstance<py::bool_>(value)) {
       text = value.cast<bool>() ? "true" : "false";
     } else {
       text = py::cast<std::string>(py::str(value));
     }
-    try {
-      values.set(name, text);
-    } catch (const InputError& e) {
-      throw InputError(std::string(field) + "." + name, e.problem());
-    }
+    setup.options.push_back({target, py::cast<std::string>(key), text, ""});
   }
 }
 
+// As the command line offers them: sprout's own, pagmo's where built, then the plugins'.
 SeederRegistry seeder_registry() {
   SeederRegistry registry = builtin_seeder_registry();
+  add_pagmo_seeders(registry);
   module_plugins().add_seeders_to(registry);
   return registry;
 }
@@ -81,44 +50,23 @@ std::shared_ptr<Objective> objective_of(const py::object& problem) {
   throw InputError("problem", "must be a sprout.Scenario or a sprout.Objective");
 }
 
-py::object plan(const py::object& problem, const PlanArguments& a,
-                const std::optional<py::dict>& options,
+py::object plan(const py::object& problem, PlanSetup setup, const std::optional<py::dict>& options,
                 const std::optional<py::dict>& refine_options) {
-  check(a);
-  const SeederRegistry seeders = seeder_registry();
-  const RefinerRegistry refiners = builtin_refiner_registry();
-  OptionValues seeder_options = seeders.default_options(a.seeder);
-  assign(seeder_options, options, "options");
-  const bool refining = a.refiner != "none";
-  const std::string refiner = refiner_name(a.refiner);  // "nlopt" alone is SLSQP, as in the CLI
-  OptionValues refiner_options = refining ? refiners.default_options(refiner) : OptionValues{};
-  if (!refining && refine_options && !refine_options->empty()) {
-    throw InputError("refine_options", "need a refiner (refiner is 'none')");
-  }
-  assign(refiner_options, refine_options, "refine_options");
+  add_settings(setup, OptionSetting::Target::seeder, options);
+  add_settings(setup, OptionSetting::Target::refiner, refine_options);
+  in_python_words([&] { setup.validate(); });
+  const PlanAssembly built = in_python_words(
+      [&] { return build_plan(setup, seeder_registry(), builtin_refiner_registry()); });
 
-  const Problem p{objective_of(problem), {a.control_points, a.degree}};
-  const auto seeder = seeders.create(a.seeder, seeder_options);
-  const auto refine = refining ? refiners.create(refiner, refiner_options) : nullptr;
-  PlanRequest request;
-  request.seeding = {a.seed, {a.iterations, a.evaluations, 0}, a.candidates};
-  request.refine_budget = {a.refine_evaluations, 0, a.refine_time_limit};
-  request.time_limit = a.time_limit;
-  request.threads = a.threads;
+  const Problem p{objective_of(problem), built.spline};
   PlanResult result;
   {
     // Planning takes seconds and touches no Python object: other Python threads may run.
     py::gil_scoped_release release;
-    result = plan_path(p, *seeder, refine.get(), request);
+    result = plan_path(p, *built.seeder, built.refiner.get(), built.request);
   }
-  const PlanLabels labels{p.scenario().name,           a.seeder,
-                          refining ? refiner : "none", a.seed,
-                          seeder_options.to_json(),    refiner_options.to_json()};
-  nlohmann::json report = plan_result_to_json(result, labels);
-  nlohmann::json weights = nlohmann::json::object();
-  for (const auto& t : p.objective->terms()) weights[t.term->name()] = t.weight;
-  report["weights"] = weights;
-  return to_python(report);
+  const PlanLabels labels = plan_labels(setup, built, p.scenario().name);
+  return to_python(plan_report_json(result, labels, *p.objective));
 }
 
 }  // namespace
@@ -137,10 +85,20 @@ void bind_plan(py::module_& m) {
          std::size_t refine_evaluations, double refine_time_limit,
          const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options,
          std::size_t threads) {
-        return plan(problem,
-                    {seeder, refiner, seed, iterations, evaluations, candidates, control_points,
-                     degree, time_limit, refine_evaluations, refine_time_limit, threads},
-                    options, refine_options);
+        PlanSetup setup;
+        setup.seeder = seeder;
+        setup.refiner = refiner;
+        setup.seed = seed;
+        setup.iterations = iterations;
+        setup.evaluations = evaluations;
+        setup.candidates = candidates;
+        setup.control_points = control_points;
+        setup.degree = degree;
+        setup.time_limit = time_limit;
+        setup.refine_evaluations = refine_evaluations;
+        setup.refine_time_limit = refine_time_limit;
+        setup.threads = threads;
+        return plan(problem, std::move(setup), options, refine_options);
       },
       py::arg("problem"), py::arg("seeder") = "mspgpp", py::arg("refiner") = "nlopt",
       py::arg("seed") = 1, py::arg("iterations") = 200, py::arg("evaluations") = 0,
@@ -154,11 +112,12 @@ void bind_plan(py::module_& m) {
       "result is the same for any");
   m.def(
       "seeders", [] { return seeder_registry().names(); },
-      "The seeder names plan() takes (the built-in ones, then those of loaded plugins)");
+      "The seeder names plan() takes (the built-in ones, pagmo's where built, then those of "
+      "loaded plugins)");
   m.def(
       "refiners",
       [] {
-        std::vector<std::string> names{"none", "nlopt"};
+        std::vector<std::string> names = refiner_aliases();
         for (const auto& n : builtin_refiner_registry().names()) names.push_back(n);
         return names;
       },
