@@ -1,7 +1,7 @@
 # Small programs that embed the library the way users will (docs/embedding.md). Each is run by a
 # CTest test; each prints a last line starting "OK:" only when its own checks passed, and the
 # test requires that line, so a failed check fails the test.
-set(SPROUT_EXAMPLES evaluate_path custom_cost_term own_optimizer custom_seeder)
+set(SPROUT_EXAMPLES evaluate_path custom_cost_term own_optimizer custom_seeder plan_by_names)
 foreach(example ${SPROUT_EXAMPLES})
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE sprout::sprout sprout_warnings)
@@ -24,6 +24,8 @@ if(SPROUT_BUILD_TESTS)
     "NLopt LD_LBFGS: best feasible exact Z = [0-9.]+.*gradient descent: .*\nOK: ")
   set_tests_properties(example.custom_seeder PROPERTIES PASS_REGULAR_EXPRESSION
     "detour seeder: [0-9]+ iterations.*after refinement.*feasible yes.*\nOK: ")
+  set_tests_properties(example.plan_by_names PROPERTIES PASS_REGULAR_EXPRESSION
+    "mspgpp \\+ nlopt:LD_SLSQP on 'paper' \\(seed 3\\): feasible.*refused: iterations: .*\nOK: ")
 endif()
 
 # With pagmo2: sprout's problem and MSPGPP inside pagmo (docs/pagmo.md).
