@@ -36,9 +36,9 @@ inline Scenario parse_text(const std::string& text, const std::filesystem::path&
   return parse_scenario(nlohmann::json::parse(text), base);
 }
 
-// One entry of the bad-input catalogue: the document, the field the error must name and words
+// One entry of the scenario refusal catalogue: the document, the field the error must name and words
 // its message must contain.
-struct BadInput {
+struct ScenarioRefusal {
   const char* document;
   const char* field;
   std::vector<std::string> words;
@@ -64,7 +64,7 @@ inline void check_refused(const nlohmann::json& document, const std::string& fie
   }
 }
 
-inline void check_catalogue(const std::vector<BadInput>& cases) {
+inline void check_catalogue(const std::vector<ScenarioRefusal>& cases) {
   for (const auto& c : cases) {
     CAPTURE(c.document);
     check_refused(nlohmann::json::parse(c.document), c.field, c.words);
