@@ -15,6 +15,8 @@ const std::map<std::string, std::string>& option_of_field() {
       {"time_limit", "--time-limit"}, {"refine_time_limit", "--refine-time-limit"},
       {"threads", "--threads"},       {"samples", "--samples"},
       {"seeder_options", "--set"},    {"refiner_options", "--set"},
+      {"seeder", "--seeder"},         {"refiner", "--refine"},
+      {"plugin", "--plugin"},         {"thin", "--thin"},
   };
   return options;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/version.hpp"
 
@@ -68,7 +69,8 @@ int main(int argc, char** argv) {
               << " (commands: " << names << "; run 'sprout --help' for usage)\n";
     return kBadInput;
   } catch (const sprout::InputError& e) {
-    std::cerr << "sprout: error: " << e.what() << "\n";
+    // Whatever the library refused, named as the user typed it (library_words.hpp).
+    std::cerr << "sprout: error: " << sprout::cli::in_cli_words(e).what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sprout: internal error: " << e.what() << "\n";

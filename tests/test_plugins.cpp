@@ -29,7 +29,7 @@ void check_refused(const std::filesystem::path& file, const std::vector<std::str
   } catch (const InputError& e) {
     const std::string message = e.what();
     CAPTURE(message);
-    CHECK(e.field() == "--plugin");
+    CHECK(e.field() == "plugin");  // the library's word; the command line says --plugin
     CHECK(message.find(file.string()) != std::string::npos);
     for (const auto& w : words) {
       CAPTURE(w);

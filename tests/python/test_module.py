@@ -212,7 +212,7 @@ class PlanTest(unittest.TestCase):
         self.assertEqual(r["options"]["swarm"], 20)
         self.assertEqual(r["refiner"], "none")
         self.assertEqual(len(r["history"]), 15)
-        with self.assertRaisesRegex(ValueError, "--seeder.*mspgpp"):
+        with self.assertRaisesRegex(ValueError, "^seeder: .*mspgpp"):
             sprout.plan(objective, seeder="nope")
         with self.assertRaisesRegex(ValueError, "options.swarm"):
             sprout.plan(objective, seeder="pso", options={"swarm": -1})

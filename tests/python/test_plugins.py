@@ -30,7 +30,7 @@ class PluginTest(unittest.TestCase):
     def test_refusals(self):
         wrong = os.path.join(os.environ["SPROUT_TEST_PLUGIN_DIR"],
                              "libsprout_test_plugin_wrong_version.so")
-        with self.assertRaisesRegex(ValueError, "--plugin.*built for sprout 0.0.1, this is sprout "
+        with self.assertRaisesRegex(ValueError, "^plugin: .*built for sprout 0.0.1, this is sprout "
                                     + sprout.__version__.replace(".", r"\.")):
             sprout.load_plugin(wrong)
         with self.assertRaisesRegex(ValueError, "does not exist"):

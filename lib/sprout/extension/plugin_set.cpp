@@ -65,7 +65,7 @@ std::vector<std::string> standard_term_names() {
 void PluginSet::load(const std::filesystem::path& file) {
   const std::string shown = file.string();
   const auto fail = [&](const std::string& why) {
-    throw InputError("--plugin", "'" + shown + "' " + why);
+    throw InputError("plugin", "'" + shown + "' " + why);
   };
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail("does not exist");
@@ -140,8 +140,8 @@ void PluginSet::add_terms_to(Objective& objective) const {
     try {
       objective.add_term(t.term, t.weight);
     } catch (const InputError& e) {
-      throw InputError("--plugin", "cost term '" + t.term->name() + "' of plugin '" + t.plugin +
-                                       "': " + e.problem());
+      throw InputError("plugin", "cost term '" + t.term->name() + "' of plugin '" + t.plugin +
+                                     "': " + e.problem());
     }
   }
 }
@@ -151,8 +151,8 @@ void PluginSet::add_seeders_to(SeederRegistry& registry) const {
     try {
       registry.add(s.info);
     } catch (const std::invalid_argument&) {
-      throw InputError("--plugin", "seeder '" + s.info.name + "' of plugin '" + s.plugin +
-                                       "': a seeder of that name is registered already");
+      throw InputError("plugin", "seeder '" + s.info.name + "' of plugin '" + s.plugin +
+                                     "': a seeder of that name is registered already");
     }
   }
 }

@@ -32,7 +32,7 @@ struct LoadedPlugin {
 class PluginSet {
  public:
   // dlopens the file, checks its entry (plugin.hpp) and runs its registration. Throws
-  // InputError("--plugin", ...) naming the file and the reason: no such file, not a loadable
+  // InputError("plugin", ...) naming the file and the reason: no such file, not a loadable
   // shared library, no sprout_plugin_entry, built for another sprout version, a name already
   // taken (by a built-in or another plugin), or registration threw. A file this set has loaded
   // already is skipped. A library once loaded stays loaded until the process ends: the terms and
@@ -44,10 +44,10 @@ class PluginSet {
   const std::vector<PluginSeeder>& seeders() const { return seeders_; }
   bool empty() const { return plugins_.empty(); }
 
-  // Adds every plugin term with its weight. Throws InputError("--plugin", ...) when the objective
+  // Adds every plugin term with its weight. Throws InputError("plugin", ...) when the objective
   // has a term of that name already.
   void add_terms_to(Objective& objective) const;
-  // Adds every plugin seeder. Throws InputError("--plugin", ...) on a name already registered.
+  // Adds every plugin seeder. Throws InputError("plugin", ...) on a name already registered.
   void add_seeders_to(SeederRegistry& registry) const;
 
  private:

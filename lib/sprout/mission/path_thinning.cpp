@@ -71,7 +71,7 @@ bool same_kinds(const SafetyReport& thinned, const SafetyReport& input) {
 
 ThinnedPath thin_path(const Scenario& scenario, const Waypoints& path, double tolerance) {
   if (!(tolerance >= 0) || !std::isfinite(tolerance)) {
-    throw InputError("--thin", "must be a finite distance >= 0 m");
+    throw InputError("thin", "must be a finite distance >= 0 m");
   }
   if (path.size() < 2) throw InputError("path", "needs at least 2 waypoints to thin");
   const SafetyReport input_safety = assess_safety(scenario, path, false);

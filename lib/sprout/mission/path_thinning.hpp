@@ -17,7 +17,7 @@ struct ThinnedPath {
 // Douglas-Peucker in 3-D: every dropped waypoint lies within `tolerance` metres of the leg that
 // replaces it. Then, while the thinned polyline breaks a constraint the input path keeps (a hard
 // radius, the terrain, the box, the altitude band), the farthest dropped waypoint of the offending
-// leg is put back. The result is never less safe than the input. Throws InputError("--thin", ...)
+// leg is put back. The result is never less safe than the input. Throws InputError("thin", ...)
 // for a tolerance that is negative or not finite, or a path of fewer than 2 points.
 ThinnedPath thin_path(const Scenario& scenario, const Waypoints& path, double tolerance);
 

@@ -1,7 +1,8 @@
 #pragma once
 // A registry of named components (seeders, refiners), filled by one explicit function: self-
-// registering statics would vanish when linked from a static library. Traits give the command-
-// line option that names a component, used in error messages.
+// registering statics would vanish when linked from a static library. Traits give the field that
+// names a component in error messages, in the library's words ("seeder", "refiner"; each front
+// end spells it its own way).
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,7 @@
 namespace sprout {
 
 // Info has: std::string name; std::vector<OptionSpec> options; a callable `create(OptionValues)`.
-// Traits has: static constexpr const char* option (e.g. "--seeder"), kind ("seeder"), and
+// Traits has: static constexpr const char* option (the field, e.g. "seeder"), kind ("seeder"), and
 // also_valid (names the option accepts besides the registered ones, e.g. "none, ").
 template <class Info, class Traits>
 class NamedRegistry {

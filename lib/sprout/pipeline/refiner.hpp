@@ -105,7 +105,7 @@ struct RefinerInfo {
 };
 
 struct RefinerRegistryTraits {
-  static constexpr const char* option = "--refine";
+  static constexpr const char* option = "refiner";
   static constexpr const char* kind = "refiner";
   static constexpr const char* also_valid = "none, ";
 };

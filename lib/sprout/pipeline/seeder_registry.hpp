@@ -1,6 +1,6 @@
 #pragma once
-// Seeders by name, filled by one explicit function (sprout/plugins/builtin_seeders.hpp for sprout's own;
-// a user registers theirs the same way).
+// Seeders by name, filled by one explicit function (sprout/plugins/builtin_seeders.hpp for sprout's
+// own; a user registers theirs the same way).
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,7 +21,7 @@ struct SeederInfo {
 };
 
 struct SeederRegistryTraits {
-  static constexpr const char* option = "--seeder";
+  static constexpr const char* option = "seeder";
   static constexpr const char* kind = "seeder";
   static constexpr const char* also_valid = "";
 };
