@@ -10,11 +10,11 @@
 namespace sprout::cli {
 namespace {
 
-const pagmo_plugin::PagmoOperations& load_pagmo() {
+const pagmo_adapter::PagmoOperations& load_pagmo() {
 #ifdef SPROUT_PAGMO_LINKED
   return *sprout_pagmo_operations();
 #else
-  using Entry = const pagmo_plugin::PagmoOperations* (*)();
+  using Entry = const pagmo_adapter::PagmoOperations* (*)();
   return *std::bit_cast<Entry>(
       module_symbol(SPROUT_PAGMO_MODULE_FILE, SPROUT_PAGMO_ENTRY_SYMBOL, "pagmo2 support"))();
 #endif
@@ -22,9 +22,9 @@ const pagmo_plugin::PagmoOperations& load_pagmo() {
 
 }  // namespace
 
-const pagmo_plugin::PagmoOperations& pagmo_operations() {
+const pagmo_adapter::PagmoOperations& pagmo_operations() {
   // A failed load throws out of the initialisation, so the next call tries again.
-  static const pagmo_plugin::PagmoOperations& operations = load_pagmo();
+  static const pagmo_adapter::PagmoOperations& operations = load_pagmo();
   return operations;
 }
 

@@ -9,6 +9,6 @@ namespace sprout::cli {
 // Loads libsprout_pagmo on the first call (thread-safe; a static build has it linked in).
 // Throws std::runtime_error naming the file when it cannot be loaded
 // (sprout/base/module_loader.hpp).
-const pagmo_plugin::PagmoOperations& pagmo_operations();
+const pagmo_adapter::PagmoOperations& pagmo_operations();
 
 }  // namespace sprout::cli

@@ -86,9 +86,9 @@ std::vector<double> parse_weights(const std::string& text, const std::vector<dou
 
 int run_pareto(const ParetoOptions& o) {
   check_options(o);
-  const pagmo_plugin::PagmoOperations& pagmo = pagmo_operations();
-  pagmo_plugin::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
-                                      o.uniform_init};
+  const pagmo_adapter::PagmoOperations& pagmo = pagmo_operations();
+  pagmo_adapter::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
+                                       o.uniform_init};
   pagmo.check_pareto_request(request);
   auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
   const Problem problem{std::make_shared<const Objective>(scenario), {o.control_points, o.degree}};
@@ -96,7 +96,7 @@ int run_pareto(const ParetoOptions& o) {
   for (const auto& t : problem.objective->terms()) scenario_weights.push_back(t.weight);
   const std::vector<double> weights = parse_weights(o.weights, scenario_weights);
 
-  const pagmo_plugin::ParetoResult result = pagmo.pareto_front(problem, request);
+  const pagmo_adapter::ParetoResult result = pagmo.pareto_front(problem, request);
 
   // Every file is rendered before the first is written; each is written whole or not at all.
   nlohmann::json doc = pagmo.pareto_json(result, weights);

@@ -18,9 +18,9 @@
 #include "sprout/pagmo/path_problem.hpp"
 #include "sprout/pagmo/refine_algorithm.hpp"
 
-using sprout::pagmo_plugin::MspgppAlgorithm;
-using sprout::pagmo_plugin::PathProblem;
-using sprout::pagmo_plugin::RefineAlgorithm;
+using sprout::pagmo_adapter::MspgppAlgorithm;
+using sprout::pagmo_adapter::PathProblem;
+using sprout::pagmo_adapter::RefineAlgorithm;
 
 int main() {
   auto scenario = std::make_shared<const sprout::Scenario>(sprout::resolve_scenario("paper"));

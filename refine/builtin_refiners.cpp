@@ -16,8 +16,4 @@ RefinerRegistry builtin_refiner_registry() {
   return registry;
 }
 
-std::string refiner_name(const std::string& name) {
-  return name == "nlopt" ? "nlopt:LD_SLSQP" : name;
-}
-
 }  // namespace sprout

@@ -16,7 +16,7 @@
 #include "sprout/base/input_error.hpp"
 #include "sprout/pipeline/option_table.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 // Every parameter is pagmo's default except the three step sizes, fractions of the box width:
@@ -310,4 +310,4 @@ const std::vector<AlgorithmEntry>& algorithm_catalogue() {
   return entries;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -5,7 +5,7 @@
 #include "sprout/base/rng.hpp"
 #include "sprout/pipeline/initial_detours.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 // sprout PSO's default noise on each control point, a fraction of the box extent.
@@ -32,4 +32,4 @@ pagmo::population initial_population(const pagmo::problem& problem, const PathPr
   return pop;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

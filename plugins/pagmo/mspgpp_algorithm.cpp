@@ -10,7 +10,7 @@
 #include "sprout/pagmo/population_merge.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 const PathProblem& path_problem_of(const pagmo::population& pop, const std::string& who) {
@@ -81,4 +81,4 @@ std::string MspgppAlgorithm::get_extra_info() const {
   return s.str();
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

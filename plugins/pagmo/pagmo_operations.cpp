@@ -7,13 +7,13 @@
 
 SPROUT_MODULE_VERSION(sprout_pagmo_operations);
 
-extern "C" __attribute__((visibility("default"))) const sprout::pagmo_plugin::PagmoOperations*
+extern "C" __attribute__((visibility("default"))) const sprout::pagmo_adapter::PagmoOperations*
 sprout_pagmo_operations() {
-  namespace p = sprout::pagmo_plugin;
+  namespace p = sprout::pagmo_adapter;
   static const p::PagmoOperations operations{
-      &p::register_pagmo_seeders, &p::check_pareto_request, &p::pareto_front,
-      &p::weighted_optimum,       &p::pareto_json,          &p::pareto_members_csv,
-      &p::pareto_paths_csv,       &p::pareto_scatter_svg,   &p::pareto_top_view_svg,
+      &p::check_pareto_request, &p::pareto_front,        &p::weighted_optimum,
+      &p::pareto_json,          &p::pareto_members_csv,  &p::pareto_paths_csv,
+      &p::pareto_scatter_svg,   &p::pareto_top_view_svg,
   };
   return &operations;
 }
@@ -23,5 +23,5 @@ SPROUT_MODULE_VERSION(sprout_pagmo_add_seeders);
 
 extern "C" __attribute__((visibility("default"))) void sprout_pagmo_add_seeders(
     sprout::SeederRegistry& registry) {
-  sprout::pagmo_plugin::register_pagmo_seeders(registry);
+  sprout::pagmo_adapter::register_pagmo_seeders(registry);
 }

@@ -10,7 +10,7 @@
 #include "sprout/pagmo/initial_population.hpp"
 #include "sprout/pagmo/recorded_problem.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 // pagmo counts generations in an unsigned.
@@ -88,4 +88,4 @@ SeedResult PagmoSeeder::seed(const Problem& problem, const SeedRequest& request)
   return recorder.finish();
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

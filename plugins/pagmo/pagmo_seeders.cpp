@@ -5,7 +5,7 @@
 #include "sprout/pagmo/algorithm_catalogue.hpp"
 #include "sprout/pagmo/pagmo_seeder.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 // Every pagmo seeder's options: the population and its start, then the algorithm's own.
@@ -28,4 +28,4 @@ void register_pagmo_seeders(SeederRegistry& registry) {
   }
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -9,7 +9,7 @@
 #include "sprout/figures/svg_axes.hpp"
 #include "sprout/figures/svg_writer.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 constexpr double kPanelW = 300, kPanelH = 230;         // one panel's plot area
@@ -129,4 +129,4 @@ std::string pairwise_scatter_svg(const std::string& title, const std::vector<std
   return s.str();
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

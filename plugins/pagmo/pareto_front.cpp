@@ -15,7 +15,7 @@
 #include "sprout/pagmo/initial_population.hpp"
 #include "sprout/pagmo/path_problem.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 constexpr std::size_t kMaxParetoGenerations = 1000000;
@@ -124,4 +124,4 @@ std::size_t weighted_optimum(const ParetoResult& result, const std::vector<doubl
   return best;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

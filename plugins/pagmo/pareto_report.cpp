@@ -8,7 +8,7 @@
 #include "sprout/pagmo/pareto_figure.hpp"
 #include "sprout/report/result_json.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 double weighted_sum(const ParetoMember& m, const std::vector<double>& w) {
@@ -157,4 +157,4 @@ std::string pareto_top_view_svg(const ParetoResult& result, const std::vector<do
   return top_view_svg(joined("Pareto front members on '", scenario.name, "'"), scenario, paths);
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -9,7 +9,7 @@
 #include "sprout/objective/feasibility_penalty.hpp"
 #include "sprout/pagmo/term_bounds.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 const Problem& checked(const Problem& p) {
@@ -137,4 +137,4 @@ std::vector<double> PathModel::to_x(const Waypoints& path_gradient) const {
   return gx;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

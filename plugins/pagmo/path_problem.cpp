@@ -7,7 +7,7 @@
 
 #include "sprout/io/scenario_io.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 bool is_multi(Form f) {
@@ -204,4 +204,4 @@ std::string PathProblem::get_extra_info() const {
   return out.str();
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 std::vector<pagmo::pop_size_t> best_first(const pagmo::problem& problem,
                                           const std::vector<pagmo::vector_double>& fitnesses) {
@@ -57,4 +57,4 @@ std::size_t merge_into(pagmo::population& pop, const std::vector<pagmo::vector_d
   return entered;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

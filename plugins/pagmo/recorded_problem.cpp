@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 RunTracker::RunTracker(SeedRecorder& recorder, const PathProblem& problem)
     : recorder_(recorder), problem_(problem) {
@@ -68,4 +68,4 @@ std::string RecordedProblem::get_name() const {
   return problem().get_name() + ", recorded";
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

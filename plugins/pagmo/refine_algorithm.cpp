@@ -10,7 +10,7 @@
 #include "sprout/pagmo/population_merge.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 RefineAlgorithm::RefineAlgorithm() : RefineAlgorithm("nlopt:LD_SLSQP") {}
 
@@ -59,4 +59,4 @@ std::string RefineAlgorithm::get_extra_info() const {
   return s.str();
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -7,7 +7,7 @@
 #include "sprout/base/constants.hpp"
 #include "sprout/base/input_error.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 namespace {
 
 double bound_of(const std::string& term, const Scenario& s) {
@@ -66,4 +66,4 @@ double feasible_total_bound(const Objective& objective, const std::vector<double
   return total;
 }
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -1,4 +1,4 @@
-# The pagmo2 plugin's suites (built only when pagmo is found): the problem, the algorithms, the
+# The pagmo2 adapter's suites (built only when pagmo is found): the problem, the algorithms, the
 # seeders and the Pareto front, and `sprout pareto` as a user runs it.
 file(GLOB SPROUT_PAGMO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(sprout_pagmo_tests ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Problems and decision vectors shared by the pagmo plugin's suites.
+// Problems and decision vectors shared by the pagmo adapter's suites.
 #include <pagmo/types.hpp>
 
 #include <memory>
@@ -16,7 +16,7 @@ namespace sprout::test {
 // which it scores from their control points, so the B-spline of each is its feasible path.
 // (MSPGPP's candidates carry least-squares control points of their grown paths, whose spline may
 // cut a corner into a threat: mspgpp_algorithm.hpp.)
-inline std::vector<pagmo::vector_double> feasible_vectors(const pagmo_plugin::PathProblem& udp) {
+inline std::vector<pagmo::vector_double> feasible_vectors(const pagmo_adapter::PathProblem& udp) {
   static const std::vector<Candidate> candidates = [] {
     const SeederRegistry seeders = builtin_seeder_registry();
     OptionValues o = seeders.default_options("pso");
@@ -31,7 +31,7 @@ inline std::vector<pagmo::vector_double> feasible_vectors(const pagmo_plugin::Pa
 }
 
 // Control points on the straight start-target line: it runs through threat 3 of `paper`.
-inline pagmo::vector_double straight_vector(const pagmo_plugin::PathProblem& udp) {
+inline pagmo::vector_double straight_vector(const pagmo_adapter::PathProblem& udp) {
   const Scenario& s = udp.model().problem().scenario();
   const std::size_t m = udp.model().problem().spline.control_points;
   Waypoints c;
@@ -42,7 +42,7 @@ inline pagmo::vector_double straight_vector(const pagmo_plugin::PathProblem& udp
 }
 
 // Uniform draws over the problem's bounds (deterministic).
-inline std::vector<pagmo::vector_double> uniform_vectors(const pagmo_plugin::PathProblem& udp,
+inline std::vector<pagmo::vector_double> uniform_vectors(const pagmo_adapter::PathProblem& udp,
                                                          std::size_t count, std::uint64_t seed) {
   Rng rng(seed);
   std::vector<pagmo::vector_double> xs(count);

@@ -18,7 +18,7 @@
 #include "sprout/pagmo/refine_algorithm.hpp"
 
 using namespace sprout;
-using namespace sprout::pagmo_plugin;
+using namespace sprout::pagmo_adapter;
 
 namespace {
 

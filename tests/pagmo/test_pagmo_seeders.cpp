@@ -16,7 +16,7 @@ namespace {
 
 SeederRegistry pagmo_registry() {
   SeederRegistry r;
-  pagmo_plugin::register_pagmo_seeders(r);
+  pagmo_adapter::register_pagmo_seeders(r);
   return r;
 }
 
@@ -90,10 +90,10 @@ TEST_CASE("pagmo seeders: option combinations the algorithm refuses are input er
 
 TEST_CASE("pagmo seeders: the options are the population's, then the algorithm's, declared once") {
   const SeederRegistry r = pagmo_registry();
-  for (const pagmo_plugin::AlgorithmEntry& entry : pagmo_plugin::algorithm_catalogue()) {
+  for (const pagmo_adapter::AlgorithmEntry& entry : pagmo_adapter::algorithm_catalogue()) {
     const std::string name = "pagmo:" + entry.name;
     CAPTURE(name);
-    const auto population = pagmo_plugin::population_options(entry);
+    const auto population = pagmo_adapter::population_options(entry);
     std::vector<OptionSpec> expected = population.specs();
     expected.insert(expected.end(), entry.options.begin(), entry.options.end());
     const std::vector<OptionSpec>& listed = r.info(name).options;
@@ -105,7 +105,7 @@ TEST_CASE("pagmo seeders: the options are the population's, then the algorithm's
       CHECK(listed[i].max == expected[i].max);
     }
     // The defaults listed are PopulationParams' own, and what a seeder with no --set is built of.
-    const pagmo_plugin::PopulationParams d;
+    const pagmo_adapter::PopulationParams d;
     const OptionValues defaults = r.default_options(name);
     CHECK(population.values_of(population.apply(defaults)) == population.values_of(d));
     CHECK(population.specs()[0].default_value == static_cast<double>(d.population));

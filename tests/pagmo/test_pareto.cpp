@@ -11,7 +11,7 @@
 #include "sprout/pagmo/pareto_report.hpp"
 
 using namespace sprout;
-using namespace sprout::pagmo_plugin;
+using namespace sprout::pagmo_adapter;
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include "sprout/pagmo/path_problem.hpp"
 
 using namespace sprout;
-using namespace sprout::pagmo_plugin;
+using namespace sprout::pagmo_adapter;
 
 namespace {
 

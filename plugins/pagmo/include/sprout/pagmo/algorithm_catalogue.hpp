@@ -11,7 +11,7 @@
 #include "sprout/pagmo/path_problem.hpp"
 #include "sprout/pipeline/named_options.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // How a sprout iteration maps onto the algorithm.
 enum class Stepping {
@@ -49,4 +49,4 @@ struct AlgorithmEntry {
 // In the order `sprout list` shows them.
 const std::vector<AlgorithmEntry>& algorithm_catalogue();
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -10,7 +10,7 @@
 
 #include "sprout/pagmo/path_problem.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 enum class Start { detours, uniform };
 
@@ -24,4 +24,4 @@ pagmo::population initial_population(const pagmo::problem& problem, const PathPr
 // algorithm and the population of one run draw from different streams.
 unsigned pagmo_seed(std::uint64_t seed, std::uint64_t salt);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

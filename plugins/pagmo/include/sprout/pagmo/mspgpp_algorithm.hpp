@@ -18,7 +18,7 @@
 
 #include "sprout/pipeline/named_options.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 class MspgppAlgorithm {
  public:
@@ -50,4 +50,4 @@ class MspgppAlgorithm {
   mutable std::size_t last_evaluations_ = 0, last_entered_ = 0;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -12,11 +12,11 @@
 #include "sprout/pagmo/pareto_front.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
-// Each is the function of the same name (pagmo_seeders.hpp, pareto_front.hpp, pareto_report.hpp).
+// Each is the function of the same name (pareto_front.hpp, pareto_report.hpp). pagmo's seeders
+// reach the library through sprout_pagmo_add_seeders (sprout/extension/pagmo_module.hpp).
 struct PagmoOperations {
-  void (*register_pagmo_seeders)(SeederRegistry& registry);
   void (*check_pareto_request)(const ParetoRequest& request);
   ParetoResult (*pareto_front)(const Problem& problem, const ParetoRequest& request);
   std::size_t (*weighted_optimum)(const ParetoResult& result, const std::vector<double>& weights);
@@ -29,8 +29,8 @@ struct PagmoOperations {
                                      const Scenario& scenario);
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter
 
 // The library's entry point for a host that loads it, looked up by this name.
 #define SPROUT_PAGMO_ENTRY_SYMBOL "sprout_pagmo_operations"
-extern "C" const sprout::pagmo_plugin::PagmoOperations* sprout_pagmo_operations();
+extern "C" const sprout::pagmo_adapter::PagmoOperations* sprout_pagmo_operations();

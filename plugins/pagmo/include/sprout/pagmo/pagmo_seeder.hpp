@@ -10,7 +10,7 @@
 #include "sprout/pipeline/option_table.hpp"
 #include "sprout/pipeline/seeder.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // What every pagmo seeder sets besides its algorithm's own options.
 struct PopulationParams {
@@ -34,4 +34,4 @@ class PagmoSeeder final : public Seeder {
   PopulationParams population_;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

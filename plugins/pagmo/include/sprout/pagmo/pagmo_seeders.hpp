@@ -3,8 +3,8 @@
 // (algorithm_catalogue.hpp). Includes no pagmo header, so the command line can call it.
 #include "sprout/pipeline/seeder_registry.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 void register_pagmo_seeders(SeederRegistry& registry);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

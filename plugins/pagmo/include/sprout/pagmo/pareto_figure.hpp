@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 struct MarkedMember {
   std::size_t index;   // into the points
@@ -18,4 +18,4 @@ std::string pairwise_scatter_svg(const std::string& title, const std::vector<std
                                  const std::vector<std::vector<double>>& points,
                                  const std::vector<MarkedMember>& marked);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -9,7 +9,7 @@
 
 #include "sprout/pipeline/seeder.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 struct ParetoRequest {
   std::string algorithm = "nsga2";  // or "moead"
@@ -45,4 +45,4 @@ ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request);
 // Index into result.front of the least sum_i weights_i Z_i (weights: one per objective).
 std::size_t weighted_optimum(const ParetoResult& result, const std::vector<double>& weights);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

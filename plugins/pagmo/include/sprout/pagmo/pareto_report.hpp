@@ -8,7 +8,7 @@
 
 #include "sprout/pagmo/pareto_front.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // The members worth a look: the weighted-sum optimum for `weights`, then the member least in each
 // objective, with a label and a colour shared by the scatter and the top view. A member that is
@@ -36,4 +36,4 @@ std::string pareto_scatter_svg(const ParetoResult& result, const std::vector<dou
 std::string pareto_top_view_svg(const ParetoResult& result, const std::vector<double>& weights,
                                 const Scenario& scenario);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

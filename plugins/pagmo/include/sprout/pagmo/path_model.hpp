@@ -12,7 +12,7 @@
 #include "sprout/objective/path_constraints.hpp"
 #include "sprout/pipeline/seeder.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 struct ProblemOptions {
   // Extra clearance of the threat and terrain constraint rows, m. Positive so that pagmo's
@@ -88,4 +88,4 @@ class PathModel {
   double total_bound_ = 0;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -30,7 +30,7 @@
 
 #include "sprout/pagmo/path_model.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // The score of a path a user's cost term could not price (it threw or returned NaN): worse than
 // any other path, and finite, so that pagmo's arithmetic goes on.
@@ -81,4 +81,4 @@ class PathProblem {
   Form form_ = Form::penalty;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

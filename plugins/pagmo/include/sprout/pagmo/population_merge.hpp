@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // Indices of `fitnesses` (of pop's problem), best first: for one objective, pagmo's constrained
 // ordering (feasible first by c_tol, then by objective; plain objective order without
@@ -21,4 +21,4 @@ std::vector<pagmo::pop_size_t> best_first(const pagmo::problem& problem,
 std::size_t merge_into(pagmo::population& pop, const std::vector<pagmo::vector_double>& xs,
                        const std::vector<pagmo::vector_double>& fs);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -13,7 +13,7 @@
 #include "sprout/pagmo/path_problem.hpp"
 #include "sprout/pipeline/seed_recorder.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // Thrown from fitness() when an iteration boundary finds the budget spent; the seeder catches it.
 struct StopRun {};
@@ -59,4 +59,4 @@ class RecordedProblem {
   RunTracker* tracker_ = nullptr;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

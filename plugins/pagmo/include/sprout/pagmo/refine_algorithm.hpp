@@ -15,7 +15,7 @@
 
 #include "sprout/pipeline/refiner.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 class RefineAlgorithm {
  public:
@@ -39,4 +39,4 @@ class RefineAlgorithm {
   std::shared_ptr<const Refiner> refiner_;
 };
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter

@@ -6,7 +6,7 @@
 
 #include "sprout/objective/objective.hpp"
 
-namespace sprout::pagmo_plugin {
+namespace sprout::pagmo_adapter {
 
 // One bound per term of the objective, in its order, unweighted. A feasible path has N =
 // evaluation.samples waypoints inside the box, so, with D the box diagonal and H its height:
@@ -25,4 +25,4 @@ std::vector<double> feasible_term_bounds(const Objective& objective,
 // sum_i b_i * bound_i: no feasible path has a larger Z (eq. 12).
 double feasible_total_bound(const Objective& objective, const std::vector<double>& term_bounds);
 
-}  // namespace sprout::pagmo_plugin
+}  // namespace sprout::pagmo_adapter
