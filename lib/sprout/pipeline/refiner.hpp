@@ -23,8 +23,9 @@ struct RefineBudget {
 
 // One point a solver offers for a candidate.
 struct ProposedPoint {
-  // A clamped B-spline of the problem's degree with the seed's number of control points, start
-  // and target pinned (FlatObjective::control_points turns a solver's vector into them).
+  // A clamped B-spline of the problem's degree (at least degree + 1 control points; the built-in
+  // refiners keep the seed's number), start and target pinned (FlatObjective::control_points
+  // turns a solver's vector into them).
   Waypoints control_points;
   // How the report calls it when it is taken over the solver's own answer (the first point),
   // e.g. "the best feasible iterate"; empty: the report does not say which point was taken.

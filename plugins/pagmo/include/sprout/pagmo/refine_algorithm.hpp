@@ -1,8 +1,8 @@
 #pragma once
 // One of sprout's refiners (NLopt SLSQP, ..., Ipopt; docs/refinement.md) as a pagmo2 UDA: evolve()
 // refines the best individuals of a population of a sprout PathProblem from their control points
-// and puts each refined path back in its place when the refiner accepts it (feasible, lower exact
-// Z). It stands in for pagmo::nlopt and pagmo::ipopt, which Debian's pagmo 2.18 is built without
+// and puts each refined path back in its place when sprout's acceptance keeps it (feasible,
+// lower exact Z). It stands in for pagmo::nlopt and pagmo::ipopt, which Debian's pagmo 2.18 is built without
 // (docs/pagmo.md), so that a pagmo user can still chain MSPGPP -> a local optimiser:
 //
 //   pop = pagmo::algorithm(MspgppAlgorithm(200, 5, 1)).evolve(pop);
