@@ -25,10 +25,11 @@ bool is_time_limit(const std::string& field) {
   return field == "time_limit" || field == "refine_time_limit";
 }
 
-// "seeder_options.swarm" and "refiner_options.swarm" are both `--set swarm` (the refiner's
-// written refine.swarm=...).
+// "seeder_options.swarm" and "refiner_options.swarm" (a plan's) and "options.swarm" (one
+// component's, as bench sets it) are all `--set swarm` (the refiner's written refine.swarm=...).
 std::string option_setting_field(const std::string& field) {
-  for (const std::string member : {"seeder_options.", "refiner_options."}) {
+  if (field == "options") return "--set";
+  for (const std::string member : {"seeder_options.", "refiner_options.", "options."}) {
     if (field.rfind(member, 0) == 0) return "--set " + field.substr(member.size());
   }
   return "";

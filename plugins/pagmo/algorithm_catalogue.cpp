@@ -293,7 +293,7 @@ AlgorithmEntry gaco_entry() {
           .real("focus", &P::focus, 0, 100, "focus on the best (0: none)"),
       [](const P& p, const AlgorithmRun& run) {
         if (p.ker > run.population) {
-          throw InputError("--set ker", "must not exceed the population");
+          throw InputError("options.ker", "must not exceed the population");
         }
         return pagmo::algorithm(pagmo::gaco(run.generations, p.ker, p.q, 0.0, p.acc, 1, 7, kNever,
                                             kNever, p.focus, /*memory=*/true, run.seed));

@@ -32,9 +32,9 @@ std::size_t OptionValues::index_of(const std::string& name) const {
   const std::string hint = closest_name(name, names);
   std::string known;
   for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("--set " + name, "unknown option" +
-                                        (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-                                        "; options: " + (known.empty() ? "none" : known));
+  throw InputError("options." + name, "unknown option" +
+                                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                                          "; options: " + (known.empty() ? "none" : known));
 }
 
 bool OptionValues::has(const std::string& name) const {
@@ -47,7 +47,7 @@ bool OptionValues::has(const std::string& name) const {
 void OptionValues::set(const std::string& name, const std::string& text) {
   const std::size_t i = index_of(name);
   const OptionSpec& spec = specs_[i];
-  const std::string field = "--set " + name;
+  const std::string field = "options." + name;
   if (spec.kind == OptionKind::boolean) {
     if (text == "true" || text == "on" || text == "1") {
       values_[i] = 1;
@@ -76,7 +76,7 @@ void OptionValues::set(const std::string& name, const std::string& text) {
 void OptionValues::assign(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set", "expected name=value, got '" + assignment + "'");
+    throw InputError("options", "expected name=value, got '" + assignment + "'");
   }
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }

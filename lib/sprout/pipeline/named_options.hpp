@@ -24,8 +24,9 @@ class OptionValues {
   explicit OptionValues(std::vector<OptionSpec> specs);
 
   // Sets from text ("0.5", "12", "true"/"false"/"on"/"off"/"1"/"0"). Throws InputError with field
-  // "--set <name>" for an unknown name (with the closest known one), a malformed value, a
-  // non-integer for an integer option, or a value outside the range.
+  // "options.<name>" (the command line says --set <name>) for an unknown name (with the closest
+  // known one), a malformed value, a non-integer for an integer option, or a value outside the
+  // range.
   void set(const std::string& name, const std::string& text);
   // Parses "name=value" and sets it.
   void assign(const std::string& assignment);

@@ -42,7 +42,7 @@ struct AlgorithmEntry {
   std::size_t min_population = 2;
   std::vector<OptionSpec> options;  // the algorithm's own (the seeder adds population, init)
   // The algorithm with those options (values made from `options`, perhaps with others) for that
-  // run; throws InputError (field "--set <option>") for a combination the algorithm refuses.
+  // run; throws InputError (field "options.<option>") for a combination the algorithm refuses.
   std::function<pagmo::algorithm(const OptionValues&, const AlgorithmRun&)> make;
 };
 
