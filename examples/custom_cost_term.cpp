@@ -22,6 +22,7 @@ class CruiseAltitude final : public sprout::CostTerm {
  public:
   explicit CruiseAltitude(double cruise) : cruise_(cruise) {}
   std::string name() const override { return "cruise_altitude"; }
+  bool has_gradient() const override { return true; }
   std::string description() const override {
     return "mean squared distance from the cruise altitude, in units of 10 m";
   }

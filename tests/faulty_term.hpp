@@ -14,6 +14,7 @@ class FaultyTerm final : public CostTerm {
  public:
   explicit FaultyTerm(bool throws) : throws_(throws) {}
   std::string name() const override { return "faulty"; }
+  bool has_gradient() const override { return true; }
   double value(const Scenario&, const Waypoints&) const override { return 0; }
   double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override {
     if (throws_) throw std::runtime_error("faulty term refuses on purpose");

@@ -30,6 +30,7 @@ class FailingTerm final : public CostTerm {
   FailingTerm(Mode mode, long healthy_calls) : mode_(mode), left_(healthy_calls) {}
   long left() const { return left_.load(); }
   std::string name() const override { return "failing"; }
+  bool has_gradient() const override { return true; }
   double value(const Scenario&, const Waypoints&) const override { return next(); }
   double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override { return next(); }
 
@@ -105,9 +106,9 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
       try {
         plan_path(problem_with(counting), *seeder, nullptr, small_request());
       } catch (const InputError& e) {
-        // pagmo seeders refuse a term of unknown range (docs/pagmo.md): a clear refusal.
+        // pagmo seeders refuse a weighted term without a bound (docs/pagmo.md): a clear refusal.
         MESSAGE(seeder_name << " refuses the test's term: " << e.what());
-        CHECK(e.field() == "--seeder");
+        CHECK(e.field() == "seeder");
         continue;
       }
       const long seeding_calls = (1L << 40) - counting->left();

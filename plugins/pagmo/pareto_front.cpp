@@ -61,6 +61,14 @@ void check_pareto_request(const ParetoRequest& r) {
 
 ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request) {
   check_pareto_request(request);
+  // Every term is an objective of the front, whatever its weight: an unbounded one would let an
+  // infeasible path stand beside the feasible ones (term_bounds.hpp).
+  for (const auto& t : problem.objective->terms()) {
+    if (!t.term->feasible_bound(problem.objective->scenario())) {
+      throw InputError("plugin", "a Pareto front needs a bound on every cost term, and the term '" +
+                                     t.term->name() + "' gives none (CostTerm::feasible_bound)");
+    }
+  }
   const auto started = std::chrono::steady_clock::now();
   const PathProblem udp(problem, Form::multi_objective_penalty);
   const pagmo::problem prob{udp};

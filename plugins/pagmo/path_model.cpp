@@ -7,6 +7,7 @@
 
 #include "sprout/objective/feasibility.hpp"
 #include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/objective/finite_difference.hpp"
 #include "sprout/pagmo/term_bounds.hpp"
 
 namespace sprout::pagmo_adapter {
@@ -113,7 +114,8 @@ SmoothTerms PathModel::smooth(const Waypoints& path, bool gradients) const {
   Waypoints g;
   for (const auto& t : objective().terms()) {
     if (gradients) g.assign(path.size(), Vec3::Zero());
-    out.values.push_back(t.term->surrogate(s, path, gradients ? &g : nullptr));
+    out.values.push_back(term_surrogate(*t.term, s, path, gradients ? &g : nullptr,
+                                        objective().surrogate_options()));
     if (gradients) out.gradients.push_back(to_x(g));
   }
   const double weight = objective().surrogate_options().penalty_weight;

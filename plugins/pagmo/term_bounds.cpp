@@ -1,40 +1,31 @@
 #include "sprout/pagmo/term_bounds.hpp"
 
 #include <cmath>
-#include <numbers>
+#include <optional>
 #include <stdexcept>
 
-#include "sprout/base/constants.hpp"
 #include "sprout/base/input_error.hpp"
 
 namespace sprout::pagmo_adapter {
 namespace {
 
-double bound_of(const std::string& term, const Scenario& s) {
-  const double segments = static_cast<double>(s.evaluation.samples) - 1.0;
-  const double length_max = segments * (s.bounds.max - s.bounds.min).norm();
-  if (term == "length") return length_max;
-  if (term == "altitude") {
-    return s.altitude.cost_per_meter * segments * (s.bounds.max.z() - s.bounds.min.z());
+// A term's own bound (CostTerm::feasible_bound). One of weight 0 adds nothing to Z, so it needs
+// none; the penalty form ranks every feasible path below every infeasible one through the others.
+double bound_of(const Objective::WeightedTerm& t, const Scenario& s) {
+  const std::optional<double> bound = t.term->feasible_bound(s);
+  if (bound) {
+    if (!std::isfinite(*bound) || *bound < 0) {
+      throw InputError("seeder", "the cost term '" + t.term->name() +
+                                     "' gives a feasible bound that is not a finite number >= 0");
+    }
+    return *bound;
   }
-  if (term == "threat") {
-    double per_metre = 0;
-    for (const auto& z : s.zones) per_metre += 1.0 / s.uav.speed + z.radii.danger;
-    return length_max * per_metre;
-  }
-  if (term == "maneuver") {
-    const double yaw =
-        s.maneuver.yaw_coeff * std::numbers::pi / (s.uav.max_yaw_deg * kRadiansPerDegree);
-    const double pitch =
-        s.maneuver.pitch_coeff * (std::numbers::pi / 2) / (s.uav.max_pitch_deg * kRadiansPerDegree);
-    return (segments - 1.0) * yaw + segments * pitch;
-  }
-  // The penalty form ranks every feasible path below every infeasible one through this bound
-  // (docs/pagmo.md); a user's term has no known range, so the request cannot be met.
-  throw InputError("--seeder", "pagmo seeders need a bound on every cost term, and the term '" +
-                                   term +
-                                   "' has none; give ProblemOptions::term_bounds in C++, "
-                                   "or use one of sprout's own seeders");
+  if (t.weight == 0) return 0;
+  throw InputError("seeder",
+                   "pagmo seeders need a bound on every weighted cost term, and the term '" +
+                       t.term->name() +
+                       "' gives none; give it CostTerm::feasible_bound, set its weight "
+                       "to 0, or use one of sprout's own seeders");
 }
 
 }  // namespace
@@ -54,7 +45,7 @@ std::vector<double> feasible_term_bounds(const Objective& objective,
     return given;
   }
   std::vector<double> bounds;
-  for (const auto& t : terms) bounds.push_back(bound_of(t.term->name(), objective.scenario()));
+  for (const auto& t : terms) bounds.push_back(bound_of(t, objective.scenario()));
   return bounds;
 }
 

@@ -9,6 +9,7 @@ namespace {
 class LevelFlight final : public sprout::CostTerm {
  public:
   std::string name() const override { return "level_flight"; }
+  bool has_gradient() const override { return true; }
   std::string description() const override { return "sum of squared height changes, 100 m^2"; }
   double value(const sprout::Scenario& s, const sprout::Waypoints& p) const override {
     return surrogate(s, p, nullptr);

@@ -8,6 +8,12 @@
 #include <vector>
 
 namespace sprout {
+namespace {
+
+// Set while a thread runs a parallel_for task: a parallel_for inside one stays on its thread.
+thread_local bool in_parallel_task = false;
+
+}  // namespace
 
 std::size_t worker_count(std::size_t threads, std::size_t n) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
@@ -21,6 +27,8 @@ void parallel_for(std::size_t n, std::size_t threads,
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   const auto work = [&] {
+    const bool outer = in_parallel_task;
+    in_parallel_task = true;
     for (std::size_t i = 0; !stop.load() && (i = next.fetch_add(1)) < n;) {
       try {
         task(i);
@@ -29,9 +37,10 @@ void parallel_for(std::size_t n, std::size_t threads,
         stop.store(true);
       }
     }
+    in_parallel_task = outer;
   };
   std::vector<std::thread> helpers;
-  const std::size_t count = worker_count(threads, n);
+  const std::size_t count = in_parallel_task ? 1 : worker_count(threads, n);
   helpers.reserve(count - 1);
   for (std::size_t k = 1; k < count; ++k) {
     try {

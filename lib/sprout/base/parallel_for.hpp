@@ -11,7 +11,9 @@ namespace sprout {
 // more than n). The calling thread works too: with one thread, no thread is started at all, and
 // when the system refuses a thread, fewer do the same work. Indices start in increasing order;
 // after a task throws, no new index starts, and once every thread has joined, the exception of
-// the lowest failed index is rethrown: the one a sequential loop would have thrown.
+// the lowest failed index is rethrown: the one a sequential loop would have thrown. A
+// parallel_for inside a task of another runs on its calling thread alone: the outer one keeps the
+// cores busy already (a refiner's finite differences inside refinement's parallel candidates).
 void parallel_for(std::size_t n, std::size_t threads, const std::function<void(std::size_t)>& task);
 
 // The threads parallel_for uses for n tasks when asked for `threads` (0: one per core).

@@ -27,6 +27,11 @@ nlohmann::json evaluation_to_json(const Evaluation& e) {
     }
     reasons.push_back(r);
   }
+  for (const auto& t : e.infinite_terms) {
+    reasons.push_back({{"reason", "cost_term"},
+                       {"term", t.term},
+                       {"message", "cost term '" + t.term + "': " + t.reason}});
+  }
   if (!e.fault.empty()) reasons.push_back({{"reason", "cost_fault"}, {"message", e.fault}});
   out["infeasible"] = reasons;
   json cost = {{"total", finite_or_null(e.total)}};

@@ -6,6 +6,7 @@
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/objective/feasibility_penalty.hpp"
+#include "sprout/objective/finite_difference.hpp"
 #include "sprout/objective/standard_terms.hpp"
 
 namespace sprout {
@@ -52,9 +53,19 @@ std::size_t Objective::index_of(const std::string& name) const {
 void Objective::add_term(std::shared_ptr<const CostTerm> term, double weight) {
   if (!term) throw std::invalid_argument("add_term: null term");
   const std::string name = term->name();
+  const auto& named = scenario_->term_weights;
+  if (const auto w = named.find(name); w != named.end()) weight = w->second;
   require_usable_weight(name, weight);
   for (const auto& t : terms_) {
     if (t.term->name() == name) throw InputError("weights." + name, "a term of that name exists");
+  }
+  const std::size_t defined = term->defined_waypoints();
+  if (defined != 0 && defined != scenario_->evaluation.samples) {
+    throw InputError("evaluation.samples", "is " + std::to_string(scenario_->evaluation.samples) +
+                                               ", but the cost term '" + name +
+                                               "' is defined for paths of " +
+                                               std::to_string(defined) + " waypoints; set it to " +
+                                               std::to_string(defined));
   }
   terms_.push_back({std::move(term), weight});
 }
@@ -70,10 +81,19 @@ double Objective::weight(const std::string& name) const {
 
 namespace {
 
-// A term's exact value; a term that throws or returns NaN leaves `fault` set (the first one).
+// A term's exact value; a term that throws, returns NaN or -inf, or is given a path of a length
+// it is not defined for leaves `fault` set (the first one).
 double guarded_value(const CostTerm& term, const Scenario& scenario, const Waypoints& path,
                      std::string& fault) {
   double v = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t defined = term.defined_waypoints();
+  if (defined != 0 && path.size() != defined) {
+    if (fault.empty()) {
+      fault = "cost term '" + term.name() + "' is defined for paths of " + std::to_string(defined) +
+              " waypoints, not " + std::to_string(path.size());
+    }
+    return v;
+  }
   try {
     v = term.value(scenario, path);
   } catch (const std::exception& e) {
@@ -83,8 +103,22 @@ double guarded_value(const CostTerm& term, const Scenario& scenario, const Waypo
     if (fault.empty()) fault = "cost term '" + term.name() + "' threw an unknown exception";
     return v;
   }
-  if (std::isnan(v) && fault.empty()) fault = "cost term '" + term.name() + "' returned NaN";
+  if (fault.empty() && (std::isnan(v) || v == -std::numeric_limits<double>::infinity())) {
+    fault = "cost term '" + term.name() + "' returned " + (std::isnan(v) ? "NaN" : "-inf");
+  }
+  if (v == -std::numeric_limits<double>::infinity()) v = std::numeric_limits<double>::quiet_NaN();
   return v;
+}
+
+// Why an infinite term refuses the path, in its own words when it has them.
+std::string infinite_reason(const CostTerm& term, const Scenario& scenario, const Waypoints& path) {
+  std::string reason;
+  try {
+    reason = term.infeasibility(scenario, path);
+  } catch (...) {
+    reason.clear();
+  }
+  return reason.empty() ? "the term is infinite" : reason;
 }
 
 }  // namespace
@@ -107,11 +141,17 @@ Evaluation Objective::evaluate(const Waypoints& path) const {
   double z = 0;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     e.terms.push_back({terms_[i].term->name(), terms_[i].weight, values[i]});
+    if (std::isinf(values[i])) {
+      // +inf is a term's way to refuse a path, at any weight (0 * inf would be NaN).
+      e.infinite_terms.push_back(
+          {terms_[i].term->name(), infinite_reason(*terms_[i].term, *scenario_, path)});
+      continue;
+    }
     z += terms_[i].weight * values[i];  // eq. 12
   }
   // A zero weight never hides infeasibility (cost-model §5); a faulty term makes the path
   // unusable rather than silently cheap.
-  e.feasible = e.safety.feasible && e.fault.empty() && !std::isnan(z);
+  e.feasible = e.safety.feasible && e.fault.empty() && e.infinite_terms.empty() && !std::isnan(z);
   e.total = e.feasible ? z : std::numeric_limits<double>::infinity();
   return e;
 }
@@ -123,7 +163,10 @@ double Objective::total(const Waypoints& path) const {
   std::string fault;
   const std::vector<double> values = term_values(path, &fault);
   double z = 0;
-  for (std::size_t i = 0; i < terms_.size(); ++i) z += terms_[i].weight * values[i];
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    if (std::isinf(values[i])) return std::numeric_limits<double>::infinity();  // as evaluate()
+    z += terms_[i].weight * values[i];
+  }
   return (std::isnan(z) || !fault.empty()) ? std::numeric_limits<double>::infinity() : z;
 }
 
@@ -139,7 +182,7 @@ double Objective::surrogate(const Waypoints& path, Waypoints* grad) const {
       term_grad.assign(path.size(), Vec3::Zero());
       g = &term_grad;
     }
-    z += t.weight * t.term->surrogate(*scenario_, path, g);
+    z += t.weight * term_surrogate(*t.term, *scenario_, path, g, options_);
     if (grad) {
       for (std::size_t i = 0; i < path.size(); ++i) (*grad)[i] += t.weight * term_grad[i];
     }
@@ -155,6 +198,41 @@ double Objective::surrogate(const Waypoints& path, Waypoints* grad) const {
     }
   }
   return z;
+}
+
+std::string first_infeasibility(const Evaluation& e) {
+  if (e.feasible) return {};
+  if (!e.safety.violations.empty()) return e.safety.violations.front().message;
+  if (!e.infinite_terms.empty()) {
+    return "cost term '" + e.infinite_terms.front().term + "': " + e.infinite_terms.front().reason;
+  }
+  if (!e.fault.empty()) return e.fault;
+  return "its cost is not a number";
+}
+
+void require_known_weights(const Objective& objective) {
+  for (const auto& [name, weight] : objective.scenario().term_weights) {
+    bool known = false;
+    std::string names;
+    for (const auto& t : objective.terms()) {
+      known = known || t.term->name() == name;
+      names += (names.empty() ? "" : ", ") + t.term->name();
+    }
+    if (!known) {
+      throw InputError("weights." + name,
+                       "no cost term of that name (terms: " + names +
+                           "); a plugin's term needs its plugin loaded (--plugin FILE, or the "
+                           "scenario's \"plugins\")");
+    }
+  }
+}
+
+std::vector<std::string> terms_without_gradient(const Objective& objective) {
+  std::vector<std::string> names;
+  for (const auto& t : objective.terms()) {
+    if (!t.term->has_gradient()) names.push_back(t.term->name());
+  }
+  return names;
 }
 
 }  // namespace sprout

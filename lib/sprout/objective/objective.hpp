@@ -10,6 +10,12 @@
 
 namespace sprout {
 
+// A term whose exact value is +inf for a path: the path is infeasible, whatever the weight.
+struct InfiniteTerm {
+  std::string term;
+  std::string reason;  // CostTerm::infeasibility, or "the term is infinite"
+};
+
 struct TermValue {
   std::string name;
   double weight;
@@ -19,9 +25,10 @@ struct TermValue {
 // The exact evaluation of one path (cost-model §6).
 struct Evaluation {
   bool feasible = false;
-  double total = 0;              // Z; +inf when infeasible
-  std::vector<TermValue> terms;  // every term, in the objective's order
-  SafetyReport safety;           // violations, clearances, angles
+  double total = 0;                          // Z; +inf when infeasible
+  std::vector<TermValue> terms;              // every term, in the objective's order
+  SafetyReport safety;                       // violations, clearances, angles
+  std::vector<InfiniteTerm> infinite_terms;  // terms that make the path infeasible
   // Set when a cost term threw or returned NaN: the path is then unusable (not feasible, Z
   // infinite) rather than a crash or a silently cheap path.
   std::string fault;
@@ -43,8 +50,10 @@ class Objective {
   const SurrogateOptions& surrogate_options() const { return options_; }
   const std::vector<WeightedTerm>& terms() const { return terms_; }
 
-  // A term of the user's own. Throws InputError on a duplicate name or a negative/non-finite
-  // weight.
+  // A term of the user's own, with this weight unless the scenario's weights name it (then the
+  // scenario's). Throws InputError on a duplicate name, a negative/non-finite weight, or a term
+  // defined for a number of waypoints (CostTerm::defined_waypoints) other than the scenario's
+  // evaluation.samples.
   void add_term(std::shared_ptr<const CostTerm> term, double weight);
   // Throws InputError naming the term when there is none of that name, or the weight is bad.
   void set_weight(const std::string& name, double weight);
@@ -58,7 +67,8 @@ class Objective {
   // Only Z: +inf when infeasible. Cheaper than evaluate() (no report text).
   double total(const Waypoints& path) const;
   // The smooth surrogate: sum_i b_i surrogate_i + penalty_weight * feasibility_penalty. When grad
-  // is not null it is resized to the path and overwritten with the gradient.
+  // is not null it is resized to the path and overwritten with the gradient; a term without an
+  // analytic gradient is differentiated by central differences (finite_difference.hpp).
   double surrogate(const Waypoints& path, Waypoints* grad) const;
 
  private:
@@ -67,5 +77,16 @@ class Objective {
   SurrogateOptions options_;
   std::vector<WeightedTerm> terms_;
 };
+
+// Why an evaluation is not feasible, in one line: its first violation, infinite term or fault;
+// empty when it is feasible.
+std::string first_infeasibility(const Evaluation& evaluation);
+
+// Throws InputError("weights.NAME") for a weight of the scenario's that names no term of the
+// objective: call it once every term is in (PluginSet::add_terms_to does).
+void require_known_weights(const Objective& objective);
+
+// The names of the objective's terms that are differentiated by central differences.
+std::vector<std::string> terms_without_gradient(const Objective& objective);
 
 }  // namespace sprout

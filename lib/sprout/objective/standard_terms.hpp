@@ -11,6 +11,8 @@ class LengthTerm final : public CostTerm {
   std::string description() const override { return "Z1 (eq. 3): length of the path, m"; }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
+  bool has_gradient() const override { return true; }
+  std::optional<double> feasible_bound(const Scenario& s) const override;
 };
 
 // Z2, eqs. 4-5: h_k times the total climb and descent. (The altitude band of eq. 4 is a
@@ -24,6 +26,8 @@ class AltitudeTerm final : public CostTerm {
   }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
+  bool has_gradient() const override { return true; }
+  std::optional<double> feasible_bound(const Scenario& s) const override;
 
  private:
   SurrogateOptions options_;
@@ -39,6 +43,8 @@ class ThreatTerm final : public CostTerm {
   }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
+  bool has_gradient() const override { return true; }
+  std::optional<double> feasible_bound(const Scenario& s) const override;
 
  private:
   SurrogateOptions options_;
@@ -54,6 +60,8 @@ class ManeuverTerm final : public CostTerm {
   }
   double value(const Scenario& s, const Waypoints& path) const override;
   double surrogate(const Scenario& s, const Waypoints& path, Waypoints* grad) const override;
+  bool has_gradient() const override { return true; }
+  std::optional<double> feasible_bound(const Scenario& s) const override;
 
  private:
   SurrogateOptions options_;

@@ -31,11 +31,8 @@ std::string PlanResult::failure_reason() const {
     return "no feasible path: no path reached the target" + in +
            (straight_line_hint.empty() ? "" : "; " + straight_line_hint);
   }
-  const auto& violations = least->evaluation.safety.violations;
-  const std::string why = !violations.empty()                ? violations.front().message
-                          : !least->evaluation.fault.empty() ? least->evaluation.fault
-                                                             : "its cost is not finite";
-  return "no feasible path" + in + "; the least infeasible one is reported: " + why;
+  return "no feasible path" + in +
+         "; the least infeasible one is reported: " + first_infeasibility(least->evaluation);
 }
 
 PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner* refiner,

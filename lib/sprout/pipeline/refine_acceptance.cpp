@@ -44,11 +44,6 @@ Candidate scored(const Problem& problem, const Candidate& seed, const Waypoints&
   return c;
 }
 
-std::string infeasibility(const Evaluation& e) {
-  return e.safety.violations.empty() ? std::string("non-finite cost")
-                                     : e.safety.violations.front().message;
-}
-
 // The verdict on `proposal` and the candidate to keep; sets report.after/accepted/route_after.
 // `note` names the point taken when it is not the solver's own answer.
 Candidate judge(const Problem& problem, const Candidate& seed, const RefineProposal& proposal,
@@ -76,7 +71,7 @@ Candidate judge(const Problem& problem, const Candidate& seed, const RefinePropo
   if (!best) {
     verdict = !first_unusable.empty() ? "the solver returned " + first_unusable + "; seed kept"
                                       : "the refined path is infeasible (" +
-                                            infeasibility(first->evaluation) + "); seed kept";
+                                            first_infeasibility(first->evaluation) + "); seed kept";
     return seed;
   }
   if (taken != 0 && !points[taken].name.empty() && !points.front().name.empty()) {

@@ -35,9 +35,7 @@ nlohmann::json seed_result_to_json(const SeedResult& r) {
     out["message"] =
         best ? "no feasible path in " + std::to_string(r.iterations) +
                    " iteration(s); the least infeasible one is reported: " +
-                   (best->evaluation.safety.violations.empty()
-                        ? std::string("its cost is not finite")
-                        : best->evaluation.safety.violations.front().message)
+                   first_infeasibility(best->evaluation)
              : "no path reached the target in " + std::to_string(r.iterations) + " iteration(s)";
   }
   json history = json::array();

@@ -8,17 +8,11 @@
 
 namespace sprout::pagmo_adapter {
 
-// One bound per term of the objective, in its order, unweighted. A feasible path has N =
-// evaluation.samples waypoints inside the box, so, with D the box diagonal and H its height:
-//   Z1 (eq. 3)     <= (N-1) D
-//   Z2 (eqs. 4-5)  <= h_k (N-1) H
-//   Z3 (eqs. 6-8)  <= Z1_max sum_o (1/v_u + L_o)   (per segment and threat C_t <= s_j / v_u and
-//                                                   C_d <= L_o s_j: the trapezoid weights sum to
-//                                                   s_j)
-//   Z4 (eqs. 9-11) <= (N-2) K_t pi / phi_max + (N-1) K_c (pi/2) / theta_max
-// A term sprout does not know (one added through Objective::add_term) has no bound it can derive:
-// pass `given` with one bound per term then. Throws std::invalid_argument on an unknown term
-// without `given`, or when `given` has the wrong size or a negative or non-finite entry.
+// One bound per term of the objective, in its order, unweighted: each term's own
+// CostTerm::feasible_bound (the built-ins' are derived in objective/standard_term_bounds.cpp), or
+// `given`, one per term. A term of weight 0 without a bound counts 0: it adds nothing to Z.
+// Throws InputError("seeder") for a weighted term without a bound, std::invalid_argument when
+// `given` has the wrong size or a negative or non-finite entry.
 std::vector<double> feasible_term_bounds(const Objective& objective,
                                          const std::vector<double>& given = {});
 
