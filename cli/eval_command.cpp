@@ -22,6 +22,7 @@ struct EvalOptions {
   std::string scenario = "paper";
   std::string path_file;
   bool straight = false;
+  bool agl = false;  // --path's z values are heights above the terrain
   std::string out, svg;
   ScenarioOverrides overrides;
   PathExportOptions exports;
@@ -34,8 +35,10 @@ int run_eval(const EvalOptions& o) {
   const auto scenario = load_scenario(o.scenario, o.overrides);
   check_outputs(o.exports, *scenario, o.out, o.svg);
 
+  if (o.agl && o.straight) throw InputError("--agl", "applies to --path, not to --straight");
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);
+  if (o.agl) agl_to_absolute(*scenario, path);
   require_endpoints(*scenario, path);
   require_check_node_budget(*scenario, path);
   const auto objective = make_objective(scenario, o.overrides);
@@ -48,7 +51,7 @@ int run_eval(const EvalOptions& o) {
   if (o.exports.wants_mission() && !evaluation.feasible) {
     throw InputError(o.path_file.empty() ? "--straight" : "--path",
                      "the path is not feasible, so no mission file is written: " +
-                         evaluation.safety.violations.front().message);
+                         first_infeasibility(evaluation));
   }
   std::optional<MissionSummary> mission;
   std::vector<OutputFile> files = path_export_files(o.exports, *scenario, path, &mission);
@@ -78,6 +81,8 @@ Command add_eval_command(CLI::App& app) {
   add_scenario_argument(*command, options->scenario);
   command->add_option("--path", options->path_file,
                       "Path file: CSV x,y,z (header optional) or a result JSON with \"path\"");
+  command->add_flag("--agl", options->agl,
+                    "--path's z values are heights above the terrain, not absolute altitudes");
   command->add_flag("--straight", options->straight,
                     "Evaluate the straight start-target line (evaluation.samples waypoints)");
   add_scenario_overrides(*command, options->overrides);

@@ -49,10 +49,11 @@ int run_plan(const PlanOptions& o) {
   PlanSetup setup = o.setup;
   for (const auto& s : o.settings) setup.add_setting(s);
   in_cli_words([&] { setup.validate(); });
+  const auto scenario = load_scenario(o.scenario, o.overrides);
+  load_scenario_plugins(*scenario);  // their seeders too
   const SeederRegistry registry = seeder_registry(o.overrides.plugins, {setup.seeder});
   PlanAssembly plan =
       in_cli_words([&] { return build_plan(setup, registry, builtin_refiner_registry()); });
-  const auto scenario = load_scenario(o.scenario, o.overrides);
   check_outputs(o.exports, *scenario, o.out, o.svg);
 
   const Problem problem{make_objective(scenario, o.overrides), plan.spline};

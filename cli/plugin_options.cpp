@@ -12,12 +12,24 @@ void add_plugin_option(CLI::App& command, std::vector<std::string>& files) {
                      "Load a plugin (shared library) that adds cost terms or seeders (repeatable)");
 }
 
-const PluginSet& load_plugins(const std::vector<std::string>& files) {
-  // One set per process: a command that needs the plugins twice (its registry and its objective)
-  // loads and registers them once.
+namespace {
+
+// One set per process: a command that needs the plugins twice (its registry and its objective)
+// loads and registers them once.
+PluginSet& process_plugins() {
   static PluginSet plugins;
-  for (const auto& file : files) plugins.load(file);
   return plugins;
+}
+
+}  // namespace
+
+const PluginSet& load_plugins(const std::vector<std::string>& files) {
+  for (const auto& file : files) process_plugins().load(file);
+  return process_plugins();
+}
+
+void load_scenario_plugins(const Scenario& scenario) {
+  process_plugins().load_for(scenario);
 }
 
 namespace {
@@ -47,8 +59,10 @@ SeederRegistry all_seeders(const std::vector<std::string>& plugins) {
 
 std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,
                                                   const std::vector<std::string>& plugins) {
+  load_plugins(plugins);
+  load_scenario_plugins(*scenario);
   auto objective = std::make_shared<Objective>(std::move(scenario));
-  load_plugins(plugins).add_terms_to(*objective);
+  process_plugins().add_terms_to(*objective);
   return objective;
 }
 

@@ -19,6 +19,8 @@ void add_plugin_option(CLI::App& command, std::vector<std::string>& files);
 // The process's plugins with these files loaded (each file once, however often it is asked
 // for). Throws InputError("--plugin", ...) for a file that cannot be loaded.
 const PluginSet& load_plugins(const std::vector<std::string>& files);
+// The plugins the scenario names ("plugins", relative to its file), into the same set.
+void load_scenario_plugins(const Scenario& scenario);
 
 // The built-in seeders, pagmo's, then those of the plugins. pagmo's are left out (and pagmo is
 // not loaded) when every one of `named`, the seeders the command will use, is built in; an
@@ -27,7 +29,8 @@ SeederRegistry seeder_registry(const std::vector<std::string>& plugins,
                                const std::vector<std::string>& named);
 SeederRegistry all_seeders(const std::vector<std::string>& plugins);
 
-// The scenario's objective (Z1..Z4 with its weights) plus the plugins' cost terms.
+// The scenario's objective (Z1..Z4 with its weights) plus the cost terms of the plugins, those
+// given and those the scenario names, with the scenario's weights for them.
 std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,
                                                   const std::vector<std::string>& plugins);
 

@@ -19,6 +19,7 @@ Waypoints path_argument(const Array& path) {
 }
 
 PyObjective make(const PyScenario& scenario, std::optional<py::dict> weights) {
+  module_plugins().load_for(*scenario.scenario);
   PyObjective o{std::make_shared<Objective>(scenario.scenario)};
   module_plugins().add_terms_to(*o.objective);
   if (weights) {

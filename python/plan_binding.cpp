@@ -43,7 +43,9 @@ SeederRegistry seeder_registry() {
 std::shared_ptr<Objective> objective_of(const py::object& problem) {
   if (py::isinstance<PyObjective>(problem)) return problem.cast<const PyObjective&>().objective;
   if (py::isinstance<PyScenario>(problem)) {
-    auto objective = std::make_shared<Objective>(problem.cast<const PyScenario&>().scenario);
+    const auto& scenario = problem.cast<const PyScenario&>().scenario;
+    module_plugins().load_for(*scenario);
+    auto objective = std::make_shared<Objective>(scenario);
     module_plugins().add_terms_to(*objective);
     return objective;
   }

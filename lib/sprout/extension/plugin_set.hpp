@@ -44,8 +44,12 @@ class PluginSet {
   const std::vector<PluginSeeder>& seeders() const { return seeders_; }
   bool empty() const { return plugins_.empty(); }
 
-  // Adds every plugin term with its weight. Throws InputError("plugin", ...) when the objective
-  // has a term of that name already.
+  // The plugins a scenario names (Scenario::plugins), loaded as load() does.
+  void load_for(const Scenario& scenario);
+
+  // Adds every plugin term with its weight (the scenario's, when its weights name the term), then
+  // checks that every weight the scenario names has its term (require_known_weights). Throws
+  // InputError("plugin", ...) when the objective has a term of that name already.
   void add_terms_to(Objective& objective) const;
   // Adds every plugin seeder. Throws InputError("plugin", ...) on a name already registered.
   void add_seeders_to(SeederRegistry& registry) const;

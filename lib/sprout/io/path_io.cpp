@@ -132,6 +132,10 @@ Waypoints read_path_file(const std::filesystem::path& file) {
   return parse_path_text(text, file.string());
 }
 
+void agl_to_absolute(const Scenario& s, Waypoints& path) {
+  for (auto& p : path) p.z() += s.ground(p.x(), p.y());
+}
+
 void require_endpoints(const Scenario& s, const Waypoints& path) {
   const double tolerance = 1e-6 * std::max(1.0, (s.bounds.max - s.bounds.min).maxCoeff());
   auto same = [&](const Vec3& a, const Vec3& b) {

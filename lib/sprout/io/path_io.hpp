@@ -16,6 +16,10 @@ Waypoints parse_path_text(const std::string& text, const std::string& name);
 // Reads a path file (at most 100 MB) and parses it with parse_path_text.
 Waypoints read_path_file(const std::filesystem::path& file);
 
+// A path whose z values are heights above the terrain (AGL) made absolute, with the terrain lookup
+// of the cost model (Scenario::ground): z += ground(x, y). Without terrain, z stays.
+void agl_to_absolute(const Scenario& scenario, Waypoints& path);
+
 // Throws InputError("path", ...) unless the first point is the scenario's start and the last its
 // target (within 1e-6 m per axis, scaled by the box size).
 void require_endpoints(const Scenario& scenario, const Waypoints& path);

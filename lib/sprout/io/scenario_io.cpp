@@ -1,5 +1,7 @@
 #include "sprout/io/scenario_io.hpp"
 
+#include <optional>
+
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/text_file.hpp"
 #include "sprout/io/geo_io.hpp"
@@ -67,7 +69,10 @@ void read_maneuver(JsonFields& f, ManeuverSpec& m) {
   g.reject_unknown();
 }
 
-void read_weights(JsonFields& f, Weights& w) {
+// The four built-in terms by name, and any other name as a plugin term's weight
+// (Scenario::term_weights), checked against the objective's terms once the plugins are loaded
+// (require_known_weights).
+void read_weights(JsonFields& f, Weights& w, std::map<std::string, double>& term_weights) {
   const auto* v = f.member("weights");
   if (!v) return;
   JsonFields g(*v, f.child_path("weights"));
@@ -75,7 +80,61 @@ void read_weights(JsonFields& f, Weights& w) {
   w.altitude = g.number("altitude", w.altitude);
   w.threat = g.number("threat", w.threat);
   w.maneuver = g.number("maneuver", w.maneuver);
+  for (const auto& item : v->items()) {
+    const std::string& name = item.key();
+    if (name == "length" || name == "altitude" || name == "threat" || name == "maneuver") continue;
+    if (auto weight = g.optional_number(name)) term_weights[name] = *weight;
+  }
   g.reject_unknown();
+}
+
+// Plugin files, each relative to the scenario's folder unless absolute.
+void read_plugins(JsonFields& f, std::vector<std::filesystem::path>& plugins,
+                  const std::filesystem::path& base_dir) {
+  const auto* v = f.member("plugins");
+  if (!v) return;
+  if (!v->is_array()) throw InputError(f.child_path("plugins"), "expected an array of file names");
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const auto& item = (*v)[i];
+    const std::string field = f.child_path("plugins") + "[" + std::to_string(i) + "]";
+    if (!item.is_string() || item.get<std::string>().empty()) {
+      throw InputError(field, "expected the file name of a plugin");
+    }
+    const std::filesystem::path file = item.get<std::string>();
+    plugins.push_back(file.is_absolute() ? file : base_dir / file);
+  }
+}
+
+// An endpoint: [x, y, z] with z absolute, or {"x", "y", "z"} likewise, or {"x", "y", "agl"} with
+// the height above the terrain, which becomes absolute once the terrain is built (to_absolute).
+struct Endpoint {
+  Vec3 point;
+  std::optional<double> agl;
+};
+
+std::optional<Endpoint> read_endpoint(JsonFields& f, const std::string& key) {
+  const auto* v = f.member(key);
+  if (!v) return std::nullopt;
+  if (!v->is_object()) {
+    if (auto p = f.optional_point3(key)) return Endpoint{*p, std::nullopt};
+  }
+  JsonFields g(*v, f.child_path(key));
+  Endpoint e;
+  const auto x = g.optional_number("x"), y = g.optional_number("y");
+  if (!x || !y) throw InputError(f.child_path(key), "needs \"x\" and \"y\"");
+  const auto z = g.optional_number("z");
+  e.agl = g.optional_number("agl");
+  if (z.has_value() == e.agl.has_value()) {
+    throw InputError(f.child_path(key),
+                     "needs exactly one of \"z\" (absolute) and \"agl\" (above the terrain)");
+  }
+  e.point = Vec3(*x, *y, z ? *z : *e.agl);
+  g.reject_unknown();
+  return e;
+}
+
+void to_absolute(const std::optional<Endpoint>& e, Vec3& point, const Scenario& s) {
+  if (e && e->agl) point.z() = *e->agl + s.ground(point.x(), point.y());
 }
 
 void read_evaluation(JsonFields& f, EvaluationSpec& e) {
@@ -196,19 +255,24 @@ Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::p
   if (auto name = f.optional_string("name")) s.name = *name;
   f.member("description");  // free text for the reader of the file
   read_bounds(f, s.bounds);
-  if (auto p = f.optional_point3("start")) s.start = *p;
-  if (auto p = f.optional_point3("target")) s.target = *p;
+  const auto start = read_endpoint(f, "start");
+  const auto target = read_endpoint(f, "target");
+  if (start) s.start = start->point;
+  if (target) s.target = target->point;
   read_uav(f, s.uav);
   read_altitude(f, s.altitude);
   read_maneuver(f, s.maneuver);
-  read_weights(f, s.weights);
+  read_weights(f, s.weights, s.term_weights);
   read_evaluation(f, s.evaluation);
   read_threats(f, s.threats);
   read_terrain(f, s.terrain_spec, base_dir);
   read_geo(f, s.geo);
+  read_plugins(f, s.plugins, base_dir);
   f.reject_unknown();
   validate_fields(s);
   build_derived(s);
+  to_absolute(start, s.start, s);
+  to_absolute(target, s.target, s);
   validate(s);
   resolve_geo(s.geo, s.terrain_spec);
   return s;
@@ -273,6 +337,11 @@ nlohmann::json scenario_to_json(const Scenario& s) {
                   {"altitude", s.weights.altitude},
                   {"threat", s.weights.threat},
                   {"maneuver", s.weights.maneuver}};
+  for (const auto& [name, weight] : s.term_weights) j["weights"][name] = weight;
+  if (!s.plugins.empty()) {
+    j["plugins"] = json::array();
+    for (const auto& file : s.plugins) j["plugins"].push_back(file.string());
+  }
   j["evaluation"] = {{"samples", s.evaluation.samples}, {"threat_step", s.evaluation.threat_step}};
   j["threats"] = json::array();
   for (const auto& t : s.threats) {

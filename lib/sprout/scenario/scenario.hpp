@@ -2,6 +2,7 @@
 // A planning scenario: the box, the endpoints, the UAV, the cost-model constants, the threats and
 // the terrain (cost-model §1). Fields a file leaves out take the paper's defaults.
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,10 +71,18 @@ struct Scenario {
   AltitudeSpec altitude;
   ManeuverSpec maneuver;
   Weights weights;
+  // The weights of terms that are not built in (a plugin's), by name: the scenario file's
+  // "weights" beyond the four. Each replaces the weight the term is added with
+  // (Objective::add_term); one that names no term of the objective is refused once the plugins
+  // are in (require_known_weights).
+  std::map<std::string, double> term_weights;
   EvaluationSpec evaluation;
   std::vector<Threat> threats = paper_threats();  // a file without "threats" gets Table 1's
   TerrainSpec terrain_spec;
   GeoSpec geo;  // where the local frame is on the Earth; optional (mission export needs it)
+  // Plugin files the scenario's cost terms come from, resolved against the scenario's folder;
+  // the front ends load them as they load --plugin files.
+  std::vector<std::filesystem::path> plugins;
 
   // Derived when the scenario is built (build_derived); read-only afterwards.
   std::vector<ThreatZone> zones;
