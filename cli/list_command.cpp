@@ -68,18 +68,22 @@ void print_registry(const Registry& registry, const char* heading) {
   std::cout << "\n";
 }
 
-// The cost terms of the paper's objective, with the built-in scenario's weights as defaults, and
-// those of the plugins (with "plugin": its name).
-nlohmann::json cost_terms_json(const std::vector<std::string>& plugins) {
+// The cost terms of the scenario's objective (the paper's by default) with the weights in force
+// there, and those of the plugins (with "plugin": its name), given or named by the scenario.
+nlohmann::json cost_terms_json(const std::string& scenario,
+                               const std::vector<std::string>& plugins) {
   const auto objective =
-      objective_with_plugins(std::make_shared<const Scenario>(resolve_scenario("paper")), plugins);
-  const PluginSet& loaded = load_plugins(plugins);
+      objective_with_plugins(std::make_shared<const Scenario>(resolve_scenario(scenario)), plugins);
+  const PluginSet& loaded = load_plugins({});
   nlohmann::json terms = nlohmann::json::array();
   for (const auto& t : objective->terms()) {
     terms.push_back({{"name", t.term->name()},
                      {"description", t.term->description()},
+                     {"weight", t.weight},
                      {"default_weight", t.weight},
-                     {"min_weight", 0}});
+                     {"min_weight", 0},
+                     {"gradient", t.term->has_gradient() ? "analytic" : "finite differences"}});
+    if (const std::size_t n = t.term->defined_waypoints()) terms.back()["defined_waypoints"] = n;
     for (const auto& p : loaded.terms()) {
       if (p.term == t.term) terms.back()["plugin"] = p.plugin;
     }
@@ -97,16 +101,18 @@ nlohmann::json plugins_json(const std::vector<std::string>& files) {
 }
 
 void print_cost_terms(const nlohmann::json& terms) {
-  std::cout << "cost terms (Z = sum of weight * term, eq. 12; scenario weights.<name>, or "
-               "--weights b1,b2,b3,b4 / --weight name=value):\n\n";
+  std::cout << "cost terms (Z = sum of weight * term, eq. 12; the weights in force in the "
+               "scenario; change them with scenario weights.<name>, or --weights b1,b2,b3,b4 / "
+               "--weight name=value):\n\n";
   int width = 10;  // the names' column, wide enough for a plugin's longer names
   for (const auto& t : terms) {
     width = std::max(width, static_cast<int>(t.at("name").get<std::string>().size()) + 2);
   }
   for (const auto& t : terms) {
     std::cout << "  " << std::left << std::setw(width) << t.at("name").get<std::string>()
-              << "weight " << std::setw(4) << t.at("default_weight").get<double>() << " [0, inf)  "
+              << "weight " << std::setw(4) << t.at("weight").get<double>() << " [0, inf)  "
               << t.at("description").get<std::string>()
+              << (t.at("gradient") == "analytic" ? "" : " (gradient by finite differences)")
               << (t.contains("plugin") ? " (plugin " + t.at("plugin").get<std::string>() + ")" : "")
               << "\n";
   }
@@ -117,17 +123,22 @@ void print_cost_terms(const nlohmann::json& terms) {
 Command add_list_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto plugins = std::make_shared<std::vector<std::string>>();
+  auto scenario = std::make_shared<std::string>("paper");
   auto* command = app.add_subcommand(
       "list", "List seeders and refiners with their options, and the cost terms");
   command->add_flag("--json", *json, "Print as JSON");
   add_plugin_option(*command, *plugins);
-  return {command, [json, plugins] {
+  command
+      ->add_option("--scenario", *scenario,
+                   "Show the cost terms' weights in force in this scenario (file or built-in)")
+      ->capture_default_str();
+  return {command, [json, plugins, scenario] {
             const SeederRegistry seeders = all_seeders(*plugins);
             const RefinerRegistry refiners = builtin_refiner_registry();
             if (*json) {
               emit_json({{"seeders", registry_json(seeders)},
                          {"refiners", registry_json(refiners)},
-                         {"cost_terms", cost_terms_json(*plugins)},
+                         {"cost_terms", cost_terms_json(*scenario, *plugins)},
                          {"plugins", plugins_json(*plugins)}},
                         "");
             } else {
@@ -135,7 +146,7 @@ Command add_list_command(CLI::App& app) {
               print_registry(refiners,
                              "refiners (sprout plan --refine NAME --set refine.option=value; "
                              "none to skip):");
-              print_cost_terms(cost_terms_json(*plugins));
+              print_cost_terms(cost_terms_json(*scenario, *plugins));
             }
             return 0;
           }};

@@ -24,6 +24,9 @@ nlohmann::json plan_report_json(const PlanResult& result, const PlanLabels& labe
                                 const Objective& objective) {
   nlohmann::json report = plan_result_to_json(result, labels);
   report["weights"] = weights_to_json(objective);
+  // The terms whose gradient refinement estimated by central differences (finite_difference.hpp).
+  const std::vector<std::string> estimated = terms_without_gradient(objective);
+  if (!estimated.empty()) report["finite_difference_gradients"] = estimated;
   return report;
 }
 
@@ -31,8 +34,31 @@ std::string plan_method(const PlanLabels& labels) {
   return labels.refiner == "none" ? labels.seeder : labels.seeder + " + " + labels.refiner;
 }
 
+std::string weighted_terms_text(const Evaluation& e) {
+  std::string text;
+  for (const auto& t : e.terms) {
+    if (t.weight == 0) continue;  // it adds nothing to Z
+    char item[160];
+    if (t.name == "length") {
+      std::snprintf(item, sizeof item, "length %.1f m", t.value);
+    } else if (t.name == "altitude" || t.name == "threat") {
+      std::snprintf(item, sizeof item, "%s %.2f", t.name.c_str(), t.value);
+    } else if (t.name == "maneuver") {
+      std::snprintf(item, sizeof item, "maneuver %.3f", t.value);
+    } else {
+      std::snprintf(item, sizeof item, "%.60s %.6g", t.name.c_str(), t.value);
+    }
+    text += (text.empty() ? "" : ", ") + std::string(item);
+    if (t.weight != 1) {
+      std::snprintf(item, sizeof item, " at weight %g", t.weight);
+      text += item;
+    }
+  }
+  return text.empty() ? "every weight 0" : text;
+}
+
 std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
-  char line[640];
+  char line[1024];
   const std::string method = plan_method(labels);
   const auto seed = static_cast<unsigned long long>(labels.seed);
   if (r.found()) {
@@ -53,11 +79,11 @@ std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
                               : best.route.size() <= 16 ? best.route
                                                         : "in the result JSON";
     std::snprintf(line, sizeof line,
-                  "%s on '%s' (seed %llu): feasible, Z = %.2f (length %.1f m, altitude %.2f, "
-                  "threat %.2f, maneuver %.3f); route %s; %s; %zu candidate(s); %.3f s\n",
-                  method.c_str(), labels.scenario.c_str(), seed, e.total, e.term("length"),
-                  e.term("altitude"), e.term("threat"), e.term("maneuver"), route.c_str(), origin,
-                  r.candidates.size(), r.seconds);
+                  "%s on '%s' (seed %llu): feasible, Z = %.2f (%s); route %s; %s; %zu "
+                  "candidate(s); %.3f s\n",
+                  method.c_str(), labels.scenario.c_str(), seed, e.total,
+                  weighted_terms_text(e).c_str(), route.c_str(), origin, r.candidates.size(),
+                  r.seconds);
   } else {
     std::snprintf(line, sizeof line, "%s on '%s' (seed %llu): %s; %.3f s\n", method.c_str(),
                   labels.scenario.c_str(), seed, r.failure_reason().c_str(), r.seconds);

@@ -23,6 +23,10 @@ PlanLabels plan_labels(const PlanSetup& setup, const PlanAssembly& assembly,
 nlohmann::json plan_report_json(const PlanResult& result, const PlanLabels& labels,
                                 const Objective& objective);
 
+// Every term of non-zero weight with its unweighted value, in the objective's order, and its
+// weight when not 1: "length 1021.3 m, altitude 10.52, threat 0.00, maneuver 1.163".
+std::string weighted_terms_text(const Evaluation& evaluation);
+
 // "mspgpp + nlopt:LD_SLSQP on 'paper' (seed 1): feasible, Z = ..." or why no path was found,
 // each line ending in '\n'; a second line when refinement did not end "ok".
 std::string plan_summary_text(const PlanResult& result, const PlanLabels& labels);
