@@ -12,6 +12,10 @@ target_link_libraries(example_own_optimizer PRIVATE NLopt::nlopt_cxx)
 add_library(sprout_example_plugin MODULE example_plugin.cpp)
 target_link_libraries(sprout_example_plugin PRIVATE sprout::pipeline sprout_warnings)
 
+# SPSO's cost model (spso_cost.hpp), for examples/scenarios/spso.json (docs/embedding.md).
+add_library(sprout_spso_plugin MODULE spso_plugin.cpp)
+target_link_libraries(sprout_spso_plugin PRIVATE sprout::pipeline sprout_warnings)
+
 if(SPROUT_BUILD_TESTS)
   foreach(example ${SPROUT_EXAMPLES})
     add_test(NAME example.${example} COMMAND example_${example})
