@@ -70,7 +70,7 @@ foreach(fault wrong_version no_entry duplicate_term)
   target_link_libraries(sprout_test_plugin_${fault} PRIVATE sprout::pipeline sprout_warnings)
   add_dependencies(sprout_tests sprout_test_plugin_${fault})
 endforeach()
-add_dependencies(sprout_tests sprout_example_plugin)
+add_dependencies(sprout_tests sprout_example_plugin sprout_spso_plugin)
 # The GDAL module, a library of its own in a shared build only: the suite that checks it is loaded
 # on first use only (test_gdal_module.cpp) reports itself skipped in a static one.
 if(TARGET sprout_gdal)
@@ -82,6 +82,9 @@ endif()
 # Only the plugin suites need the paths (a definition on the whole target would rebuild them all).
 set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMPILE_DEFINITIONS
   "SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\";SPROUT_TEST_PLUGIN_DIR=\"$<TARGET_FILE_DIR:sprout_test_plugin_no_entry>\"")
+
+set_source_files_properties(test_spso_plugin.cpp test_plugin_term_cli.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SPROUT_SPSO_PLUGIN=\"$<TARGET_FILE:sprout_spso_plugin>\";SPROUT_EXAMPLE_PLUGIN=\"$<TARGET_FILE:sprout_example_plugin>\"")
 
 # The Python module (python/): unit checks, scipy.optimize from an MSPGPP seed, plugins. Plain
 # unittest scripts run by the interpreter the module was built for.
