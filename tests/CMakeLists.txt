@@ -108,6 +108,7 @@ add_test(NAME package.cmake_export
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
                  -DPYTHON=${SPROUT_PYTHON_EXECUTABLE}
                  "-DSANITIZE_FLAGS=${consumer_sanitize_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)

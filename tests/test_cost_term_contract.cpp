@@ -160,13 +160,15 @@ TEST_CASE("cost term: a term defined for 12 waypoints refuses other scenarios an
   CHECK(contains(wrong.fault, "defined for paths of 12 waypoints, not 13"));
 
   Objective hundred(std::make_shared<const Scenario>(small_scenario()));
+  hundred.add_term(std::make_shared<TwelvePoints>(), 1.0);  // it may be listed, evaluated...
   try {
-    hundred.add_term(std::make_shared<TwelvePoints>(), 1.0);
-    FAIL("a term for 12 waypoints was added to a scenario of 100");
+    require_defined_waypoints(hundred);  // ... but not planned with (plan_path asks this)
+    FAIL("a term for 12 waypoints was accepted for a scenario of 100");
   } catch (const InputError& e) {
     CHECK(e.field() == "evaluation.samples");
     CHECK(contains(e.problem(), "set it to 12"));
   }
+  CHECK_NOTHROW(require_defined_waypoints(o));
 }
 
 TEST_CASE("cost term: the built-in terms bound their values over feasible paths") {

@@ -17,3 +17,9 @@ target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
 add_library(consumer_plugin MODULE consumer_plugin.cpp)
 target_link_libraries(consumer_plugin PRIVATE sprout::pipeline)
 target_compile_options(consumer_plugin PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# SPSO's cost model from sprout's examples (docs/embedding.md), built as a user builds it.
+add_library(consumer_spso MODULE ${EXAMPLES_DIR}/spso_plugin.cpp)
+target_include_directories(consumer_spso PRIVATE ${EXAMPLES_DIR})
+target_link_libraries(consumer_spso PRIVATE sprout::pipeline)
+target_compile_options(consumer_spso PRIVATE -Wall -Wextra -Wpedantic -Werror)

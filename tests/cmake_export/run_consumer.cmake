@@ -29,7 +29,7 @@ endif()
 # No headers of the source tree or the build tree: only what was installed.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${sanitize})
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DEXAMPLES_DIR=${EXAMPLES_DIR} ${sanitize})
 run(${CMAKE_COMMAND} --build ${build} -j2)
 run(${build}/consumer)
 message(STATUS "${last_output}")
@@ -39,6 +39,12 @@ if(NOT last_output MATCHES "\"level_flight\": [0-9]")
   message(FATAL_ERROR "the installed sprout did not use the consumer's plugin:\n${last_output}")
 endif()
 message(STATUS "the installed sprout loaded the consumer's plugin (level_flight)")
+# SPSO's cost model (docs/embedding.md), built from the examples against the installed package.
+run(${prefix}/bin/sprout list --json --plugin ${build}/libconsumer_spso.so)
+if(NOT last_output MATCHES "\"name\": \"spso\"")
+  message(FATAL_ERROR "the installed sprout did not list the spso term:\n${last_output}")
+endif()
+message(STATUS "the installed sprout loaded SPSO's cost model built from the installed package")
 # With pagmo, the installed command loads sprout::pagmo at run time from beside its core.
 file(GLOB pagmo_module ${prefix}/lib*/libsprout_pagmo*)
 if(pagmo_module)

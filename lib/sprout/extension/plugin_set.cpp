@@ -140,7 +140,6 @@ void PluginSet::add_terms_to(Objective& objective) const {
     try {
       objective.add_term(t.term, t.weight);
     } catch (const InputError& e) {
-      if (e.field() == "evaluation.samples") throw;  // the scenario's to change, not the plugin's
       throw InputError("plugin", "cost term '" + t.term->name() + "' of plugin '" + t.plugin +
                                      "': " + e.problem());
     }

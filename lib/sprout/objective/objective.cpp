@@ -59,14 +59,6 @@ void Objective::add_term(std::shared_ptr<const CostTerm> term, double weight) {
   for (const auto& t : terms_) {
     if (t.term->name() == name) throw InputError("weights." + name, "a term of that name exists");
   }
-  const std::size_t defined = term->defined_waypoints();
-  if (defined != 0 && defined != scenario_->evaluation.samples) {
-    throw InputError("evaluation.samples", "is " + std::to_string(scenario_->evaluation.samples) +
-                                               ", but the cost term '" + name +
-                                               "' is defined for paths of " +
-                                               std::to_string(defined) + " waypoints; set it to " +
-                                               std::to_string(defined));
-  }
   terms_.push_back({std::move(term), weight});
 }
 
@@ -223,6 +215,19 @@ void require_known_weights(const Objective& objective) {
                        "no cost term of that name (terms: " + names +
                            "); a plugin's term needs its plugin loaded (--plugin FILE, or the "
                            "scenario's \"plugins\")");
+    }
+  }
+}
+
+void require_defined_waypoints(const Objective& objective) {
+  const std::size_t samples = objective.scenario().evaluation.samples;
+  for (const auto& t : objective.terms()) {
+    const std::size_t defined = t.term->defined_waypoints();
+    if (defined != 0 && defined != samples) {
+      throw InputError("evaluation.samples",
+                       "is " + std::to_string(samples) + ", but the cost term '" + t.term->name() +
+                           "' is defined for paths of " + std::to_string(defined) +
+                           " waypoints; set it to " + std::to_string(defined));
     }
   }
 }

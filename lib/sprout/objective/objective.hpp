@@ -51,9 +51,7 @@ class Objective {
   const std::vector<WeightedTerm>& terms() const { return terms_; }
 
   // A term of the user's own, with this weight unless the scenario's weights name it (then the
-  // scenario's). Throws InputError on a duplicate name, a negative/non-finite weight, or a term
-  // defined for a number of waypoints (CostTerm::defined_waypoints) other than the scenario's
-  // evaluation.samples.
+  // scenario's). Throws InputError on a duplicate name or a negative/non-finite weight.
   void add_term(std::shared_ptr<const CostTerm> term, double weight);
   // Throws InputError naming the term when there is none of that name, or the weight is bad.
   void set_weight(const std::string& name, double weight);
@@ -85,6 +83,11 @@ std::string first_infeasibility(const Evaluation& evaluation);
 // Throws InputError("weights.NAME") for a weight of the scenario's that names no term of the
 // objective: call it once every term is in (PluginSet::add_terms_to does).
 void require_known_weights(const Objective& objective);
+
+// Throws InputError("evaluation.samples") when a term is defined for a number of waypoints
+// (CostTerm::defined_waypoints) other than the scenario's evaluation.samples: plan_path plans
+// paths of that many waypoints, so it checks this first.
+void require_defined_waypoints(const Objective& objective);
 
 // The names of the objective's terms that are differentiated by central differences.
 std::vector<std::string> terms_without_gradient(const Objective& objective);

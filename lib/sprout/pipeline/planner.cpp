@@ -44,6 +44,7 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   if (request.threads > kMaxRefineThreads) {
     throw InputError("threads", "must be between 0 (one per core) and 256");
   }
+  require_defined_waypoints(*problem.objective);
   const auto started = std::chrono::steady_clock::now();
   PlanResult out;
 
