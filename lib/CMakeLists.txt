@@ -5,7 +5,7 @@
 #   sprout::io        io/: scenario and path files, evaluations as JSON (nlohmann_json)
 #   sprout::pipeline  pipeline/, extension/, report/: seed -> refine -> accept, plugins, reports
 #   sprout::mission   mission/: ground-station files (GeographicLib)
-#   sprout::figures   figures/: SVG figures
+#   sprout::figures   figures/: SVG figures, the 3-D page (three.js built in)
 #   sprout::bench     bench/: the benchmark harness and its report
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
@@ -58,7 +58,40 @@ target_link_libraries(sprout_mission PUBLIC sprout::core nlohmann_json::nlohmann
                       PRIVATE PkgConfig::GEOGRAPHICLIB)
 
 sprout_stage_library(figures STAGES figures)
-target_link_libraries(sprout_figures PUBLIC sprout::core)
+# The pipeline: the 3-D page of a plan reads its result (scene_plan.hpp).
+target_link_libraries(sprout_figures PUBLIC sprout::pipeline)
+
+# The 3-D page (figures/scene_html.hpp) inlines three.js: Debian's libjs-three (r111), the last
+# release line that ships a classic three.min.js and examples/js/ controls; a page opened from
+# file:// cannot load modules. Built into the library, so the program needs nothing at run time
+# and no network at build time (docs/cli.md, "--html").
+find_file(SPROUT_THREE_JS three.min.js PATHS /usr/share/javascript/three/build NO_DEFAULT_PATH
+          DOC "three.js as a classic script (Debian: libjs-three)")
+find_file(SPROUT_THREE_ORBIT_JS OrbitControls.js
+          PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH
+          DOC "three.js's OrbitControls as a classic script (Debian: libjs-three)")
+if(NOT SPROUT_THREE_JS OR NOT SPROUT_THREE_ORBIT_JS)
+  message(FATAL_ERROR "three.js not found: install Debian's libjs-three (scripts/setup does), or "
+                      "set SPROUT_THREE_JS and SPROUT_THREE_ORBIT_JS to three.min.js and "
+                      "examples/js/controls/OrbitControls.js")
+endif()
+set(scene_page ${CMAKE_CURRENT_SOURCE_DIR}/sprout/figures/scene_page)
+foreach(asset "scene_three_js;${SPROUT_THREE_JS}" "scene_orbit_controls_js;${SPROUT_THREE_ORBIT_JS}"
+              "scene_page_js;${scene_page}/scene.js" "scene_panel_js;${scene_page}/scene_panel.js"
+              "scene_page_css;${scene_page}/scene.css")
+  list(GET asset 0 function)
+  list(GET asset 1 input)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/embedded/${function}.cpp)
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DFUNCTION=${function}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+    COMMENT "Embedding ${input}" VERBATIM)
+  target_sources(sprout_figures PRIVATE ${output})
+  # Each on its own: a unity batch would parse nothing shared, and one 850 kB literal file per
+  # translation unit keeps the compiler's memory low.
+  set_source_files_properties(${output} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endforeach()
 
 sprout_stage_library(bench STAGES bench)
 target_link_libraries(sprout_bench PUBLIC sprout::pipeline sprout::figures)

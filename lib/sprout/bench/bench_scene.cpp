@@ -1,0 +1,27 @@
+#include "sprout/bench/bench_scene.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace sprout {
+
+SceneData bench_scene(const BenchResult& r, const Scenario& scenario) {
+  std::vector<const BenchRun*> best;
+  for (const auto& s : r.summaries) {
+    if (s.scenario == scenario.name && s.feasible_runs > 0) best.push_back(&r.runs[s.best_run]);
+  }
+  std::stable_sort(best.begin(), best.end(), [](const BenchRun* a, const BenchRun* b) {
+    return a->best.total < b->best.total;
+  });
+  SceneData data;
+  data.title = "sprout bench: " + scenario.name + ", the best path of each seeder";
+  for (const BenchRun* run : best) {
+    char z[64];
+    std::snprintf(z, sizeof z, " (seed %llu, Z %.1f)", static_cast<unsigned long long>(run->seed),
+                  run->best.total);
+    data.paths.push_back({run->seeder + z, "seeder", run->best_path, true});
+  }
+  return data;
+}
+
+}  // namespace sprout
