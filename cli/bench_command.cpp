@@ -10,8 +10,10 @@
 #include "library_words.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
+#include "scene_output.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/bench/bench_report.hpp"
+#include "sprout/bench/bench_scene.hpp"
 #include "sprout/io/scenario_io.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
@@ -28,7 +30,7 @@ struct BenchOptions {
   std::size_t evaluations = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> settings;
-  std::string out;
+  std::string out, html;
   std::string refine = "none";
   std::size_t threads = 0;
   std::vector<std::string> plugins;
@@ -105,6 +107,12 @@ int run(const BenchOptions& o) {
   config.runs = o.runs;
   config.budget = Budget{o.iterations, o.evaluations, 0};
   config.first_seed = o.seed;
+  // The page shows one scenario's terrain and threats: a bench of several would need one each.
+  if (!o.html.empty() && config.scenarios.size() != 1) {
+    throw InputError(
+        "--html", "shows one scenario; this bench has " + std::to_string(config.scenarios.size()));
+  }
+  if (!o.html.empty()) check_output_paths({{"--html", o.html, ""}});
   if (!o.out.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.out, ec);
@@ -124,6 +132,11 @@ int run(const BenchOptions& o) {
   const BenchResult result = run_bench(config, registry, options, progress);
 
   const std::string table = bench_markdown(result);
+  if (!o.html.empty()) {
+    const auto& scenario = config.scenarios.front();
+    write_files_atomically(
+        {scene_output(o.html, *config.objective(scenario), bench_scene(result, *scenario))});
+  }
   std::cout << table;
   if (!o.out.empty()) {
     const std::filesystem::path dir(o.out);
@@ -170,6 +183,8 @@ Command add_bench_command(CLI::App& app) {
                    "(0: one per core); the result is the same")
       ->capture_default_str();
   command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
+  command->add_option("--html", o->html,
+                      "Write a 3-D view of each seeder's best path: one self-contained web page");
   add_plugin_option(*command, o->plugins);
   return {command, [o] { return run(*o); }};
 }

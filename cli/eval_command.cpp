@@ -8,6 +8,7 @@
 #include "path_exports.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
+#include "scene_output.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/figures/plan_figure.hpp"
 #include "sprout/io/evaluation_json.hpp"
@@ -22,7 +23,7 @@ struct EvalOptions {
   std::string scenario = "paper";
   std::string path_file;
   bool straight = false;
-  std::string out, svg;
+  std::string out, svg, html;
   ScenarioOverrides overrides;
   PathExportOptions exports;
 };
@@ -32,7 +33,7 @@ int run_eval(const EvalOptions& o) {
     throw InputError("--path", "give exactly one of --path FILE or --straight");
   }
   const auto scenario = load_scenario(o.scenario, o.overrides);
-  check_outputs(o.exports, *scenario, o.out, o.svg);
+  check_outputs(o.exports, *scenario, o.out, o.svg, o.html);
 
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file);
@@ -59,6 +60,12 @@ int run_eval(const EvalOptions& o) {
     figure.path = path;
     files.push_back({"--svg", o.svg, plan_figure_svg(*scenario, figure)});
   }
+  if (!o.html.empty()) {
+    SceneData scene;
+    scene.title = "sprout eval: " + scenario->name;
+    scene.paths.push_back({o.straight ? "straight line" : o.path_file, "path", path, true});
+    files.push_back(scene_output(o.html, *objective, scene));
+  }
   const std::string text = report.dump(2) + "\n";
   if (!o.out.empty() && o.out != "-") {
     files.push_back({"--out", o.out, text});
@@ -83,6 +90,8 @@ Command add_eval_command(CLI::App& app) {
   add_scenario_overrides(*command, options->overrides);
   command->add_option("--out", options->out, "Write the JSON report to this file (default stdout)");
   command->add_option("--svg", options->svg, "Write a figure of the path (SVG)");
+  command->add_option("--html", options->html,
+                      "Write a 3-D view of the path: one self-contained web page (three.js)");
   add_path_export_options(*command, options->exports);
   return {command, [options] { return run_eval(*options); }};
 }

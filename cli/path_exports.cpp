@@ -56,11 +56,12 @@ void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
 }
 
 void check_outputs(const PathExportOptions& o, const Scenario& scenario, const std::string& out,
-                   const std::string& svg) {
+                   const std::string& svg, const std::string& html) {
   check_path_exports(o, scenario);
   std::vector<OutputFile> outputs = o.requested();
   if (!out.empty() && out != "-") outputs.push_back({"--out", out, ""});
   if (!svg.empty()) outputs.push_back({"--svg", svg, ""});
+  if (!html.empty()) outputs.push_back({"--html", html, ""});
   check_output_paths(outputs);
 }
 

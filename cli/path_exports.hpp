@@ -29,10 +29,10 @@ void add_path_export_options(CLI::App& command, PathExportOptions& options);
 // an unknown --altitude-frame, a bad --thin. Throws InputError naming the option or field.
 void check_path_exports(const PathExportOptions& options, const Scenario& scenario);
 
-// check_path_exports, then check_output_paths over these files and the command's --out and --svg
-// (either may be empty; --out "-" is stdout).
+// check_path_exports, then check_output_paths over these files and the command's --out, --svg
+// and --html (any may be empty; --out "-" is stdout).
 void check_outputs(const PathExportOptions& options, const Scenario& scenario,
-                   const std::string& out, const std::string& svg);
+                   const std::string& out, const std::string& svg, const std::string& html = "");
 
 // The files for `path`. `summary` receives the mission's summary (waypoints before and after
 // thinning, the exact check of the thinned legs) when a mission file is asked for.

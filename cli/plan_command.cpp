@@ -10,7 +10,9 @@
 #include "plugin_options.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
+#include "scene_output.hpp"
 #include "sprout/figures/plan_figure.hpp"
+#include "sprout/figures/scene_plan.hpp"
 #include "sprout/mission/mission_summary.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
@@ -24,7 +26,7 @@ struct PlanOptions {
   PlanSetup setup;
   std::vector<std::string> settings;  // --set name=value, refine.name=value
   ScenarioOverrides overrides;
-  std::string out, svg;
+  std::string out, svg, html;
   PathExportOptions exports;
   bool json = false, quiet = false;
 };
@@ -53,7 +55,7 @@ int run_plan(const PlanOptions& o) {
   PlanAssembly plan =
       in_cli_words([&] { return build_plan(setup, registry, builtin_refiner_registry()); });
   const auto scenario = load_scenario(o.scenario, o.overrides);
-  check_outputs(o.exports, *scenario, o.out, o.svg);
+  check_outputs(o.exports, *scenario, o.out, o.svg, o.html);
 
   const Problem problem{make_objective(scenario, o.overrides), plan.spline};
   const PlanResult result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request);
@@ -70,6 +72,11 @@ int run_plan(const PlanOptions& o) {
   }
   if (!o.svg.empty()) {
     files.push_back({"--svg", o.svg, plan_figure(*scenario, result, plan_method(labels))});
+  }
+  if (!o.html.empty()) {
+    const std::string method = plan_method(labels);
+    const std::string title = "sprout plan: " + scenario->name + " (" + method + ")";
+    files.push_back(scene_output(o.html, *problem.objective, plan_scene(result, title, method)));
   }
   const std::string json_text = report.dump(2) + "\n";
   if (!o.out.empty() && o.out != "-") files.push_back({"--out", o.out, json_text});
@@ -133,6 +140,8 @@ Command add_plan_command(CLI::App& app) {
   add_scenario_overrides(*command, o->overrides);
   command->add_option("--out", o->out, "Write the result JSON to this file (default stdout)");
   command->add_option("--svg", o->svg, "Write a figure of the plan (SVG)");
+  command->add_option("--html", o->html,
+                      "Write a 3-D view of the plan: one self-contained web page (three.js)");
   add_path_export_options(*command, o->exports);
   command->add_flag("--json", o->json, "Print the result JSON on stdout (also with --out)");
   command->add_flag("--quiet,-q", o->quiet, "No summary on stderr (errors are still printed)");
