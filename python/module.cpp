@@ -17,4 +17,5 @@ PYBIND11_MODULE(sprout, m) {
   sprout::python::bind_objective(m);
   sprout::python::bind_flat_objective(m);
   sprout::python::bind_plan(m);
+  sprout::python::bind_scene(m);
 }

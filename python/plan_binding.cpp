@@ -40,6 +40,8 @@ SeederRegistry seeder_registry() {
   return registry;
 }
 
+}  // namespace
+
 std::shared_ptr<Objective> objective_of(const py::object& problem) {
   if (py::isinstance<PyObjective>(problem)) return problem.cast<const PyObjective&>().objective;
   if (py::isinstance<PyScenario>(problem)) {
@@ -50,11 +52,14 @@ std::shared_ptr<Objective> objective_of(const py::object& problem) {
   throw InputError("problem", "must be a sprout.Scenario or a sprout.Objective");
 }
 
+namespace {
+
 py::object plan(const py::object& problem, PlanSetup setup, const std::optional<py::dict>& options,
-                const std::optional<py::dict>& refine_options) {
+                const std::optional<py::dict>& refine_options, const std::string& html) {
   add_settings(setup, OptionSetting::Target::seeder, options);
   add_settings(setup, OptionSetting::Target::refiner, refine_options);
   in_python_words([&] { setup.validate(); });
+  if (!html.empty()) check_scene_file(html);
   const PlanAssembly built = in_python_words(
       [&] { return build_plan(setup, seeder_registry(), builtin_refiner_registry()); });
 
@@ -66,6 +71,7 @@ py::object plan(const py::object& problem, PlanSetup setup, const std::optional<
     result = plan_path(p, *built.seeder, built.refiner.get(), built.request);
   }
   const PlanLabels labels = plan_labels(setup, built, p.scenario().name);
+  if (!html.empty()) write_plan_scene(html, *p.objective, result, plan_method(labels));
   return to_python(plan_report_json(result, labels, *p.objective));
 }
 
@@ -84,7 +90,7 @@ void bind_plan(py::module_& m) {
          std::size_t candidates, std::size_t control_points, int degree, double time_limit,
          std::size_t refine_evaluations, double refine_time_limit,
          const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options,
-         std::size_t threads) {
+         std::size_t threads, const std::string& html) {
         PlanSetup setup;
         setup.seeder = seeder;
         setup.refiner = refiner;
@@ -98,18 +104,19 @@ void bind_plan(py::module_& m) {
         setup.refine_evaluations = refine_evaluations;
         setup.refine_time_limit = refine_time_limit;
         setup.threads = threads;
-        return plan(problem, std::move(setup), options, refine_options);
+        return plan(problem, std::move(setup), options, refine_options, html);
       },
       py::arg("problem"), py::arg("seeder") = "mspgpp", py::arg("refiner") = "nlopt",
       py::arg("seed") = 1, py::arg("iterations") = 200, py::arg("evaluations") = 0,
       py::arg("candidates") = 5, py::arg("control_points") = 12, py::arg("degree") = 3,
       py::arg("time_limit") = 0.0, py::arg("refine_evaluations") = 2000,
       py::arg("refine_time_limit") = 0.0, py::arg("options") = py::none(),
-      py::arg("refine_options") = py::none(), py::arg("threads") = 0,
+      py::arg("refine_options") = py::none(), py::arg("threads") = 0, py::arg("html") = "",
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
       "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
       "threads: threads of the seeding and candidates refined at once (0: one per core); the "
-      "result is the same for any");
+      "result is the same for any. html: also write the 3-D page of the plan to this file (as "
+      "`sprout plan --html`)");
   m.def(
       "seeders", [] { return seeder_registry().names(); },
       "The seeder names plan() takes (the built-in ones, pagmo's where built, then those of "

@@ -86,7 +86,7 @@ set_source_files_properties(test_plugins.cpp test_plugin_cli.cpp PROPERTIES COMP
 # The Python module (python/): unit checks, scipy.optimize from an MSPGPP seed, plugins. Plain
 # unittest scripts run by the interpreter the module was built for.
 if(SPROUT_PYTHON_MODULE_DIR)
-  foreach(suite module scipy plugins pagmo)
+  foreach(suite module scipy plugins pagmo scene)
     add_test(NAME python.${suite}
              COMMAND ${SPROUT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
