@@ -27,7 +27,7 @@
 
   var state = { exaggeration: 1, colourBy: 'cost', showDanger: true, showTerrain: true };
   var renderer, camera, controls, scene, world, pathGroup, markerGroup, highlight;
-  var built = { terrainTriangles: 0, threatMeshes: 0, threatTriangles: 0, tubeTriangles: 0 };
+  var built = { exaggeration: 1, terrainTriangles: 0, threatMeshes: 0, threatTriangles: 0, tubeTriangles: 0 };
   var extent = boundsExtent();
   var tubeRadius = extent.diagonal * 0.004;
 
@@ -216,6 +216,14 @@
   // terrain, band and threats sit in `world`, scaled in z.
   function rebuildPaths() {
     var ex = state.exaggeration;
+    if (controls && ex !== built.exaggeration) {
+      // Keep looking at the middle of the box as it stretches.
+      var rise = (extent.min[2] + extent.max[2]) / 2 * (ex - built.exaggeration);
+      controls.target.z += rise;
+      camera.position.z += rise;
+      controls.update();
+    }
+    built.exaggeration = ex;
     world.scale.set(1, 1, ex);
     [pathGroup, markerGroup].forEach(function (g) {
       while (g.children.length) {
@@ -290,13 +298,19 @@
     scene.add(highlight);
     rebuildPaths();
     window.addEventListener('resize', function () {
-      var now = viewSize();
-      renderer.setSize(now.w, now.h, false);
-      camera.aspect = now.w / now.h;
-      camera.updateProjectionMatrix();
+      fitView();
       render();
       if (stats.ready) publish();  // where things are on screen has changed
     });
+  }
+
+  // The scene's centre is drawn in the middle of what the panel leaves free, left of it.
+  function fitView() {
+    var now = viewSize(), panel = document.getElementById('panel');
+    var shift = panel && panel.offsetWidth ? Math.min(panel.offsetWidth + 20, now.w / 2) / 2 : 0;
+    renderer.setSize(now.w, now.h, false);
+    camera.aspect = now.w / now.h;
+    camera.setViewOffset(now.w, now.h, shift, 0, now.w, now.h);
   }
 
   function screenOf(x, y, z) {
@@ -368,7 +382,6 @@
 
   try {
     buildScene();
-    render();
     window.sproutPanel(data, state, {
       rebuild: function () { rebuildPaths(); render(); },
       render: render,
@@ -389,6 +402,8 @@
         palette: PALETTE.map(hex) },
       el: el, fmt: fmt
     });
+    fitView();
+    render();
     publish();
   } catch (err) {
     stats.error = String(err && err.message || err);
