@@ -7,6 +7,14 @@
   'use strict';
   var started = performance.now();  // the scene's build starts: three.js is parsed by now
   var data = JSON.parse(document.getElementById('sprout-scene').textContent);
+  // Where the time goes, phase by phase, in ms (published with the rest).
+  var phases = {}, lapped = started;
+  function lap(name) {
+    var now = performance.now();
+    phases[name] = now - lapped;
+    lapped = now;
+  }
+  lap('data');
   var stats = { ready: false };
   window.sproutScene = stats;
 
@@ -281,6 +289,7 @@
     controls.update();
     controls.addEventListener('change', render);
 
+    lap('renderer');
     if (data.terrain) {
       var mat = new THREE.MeshLambertMaterial({ vertexColors: THREE.VertexColors, side: THREE.DoubleSide });
       var t = terrainMesh(data.terrain, 0, mat);
@@ -288,8 +297,10 @@
       built.terrain = t.mesh;
       built.terrainTriangles = t.triangles;
     }
+    lap('terrain');
     world.add(bandOutlines());
     var threats = threatMeshes();
+    lap('threats');
     world.add(threats.solid, threats.zones);
     built.zones = threats.zones;
     built.counts = threats.counts;
@@ -297,6 +308,7 @@
     highlight.visible = false;
     scene.add(highlight);
     rebuildPaths();
+    lap('paths');
     window.addEventListener('resize', function () {
       fitView();
       render();
@@ -371,10 +383,7 @@
     stats.viewport = [view.w, view.h];
     stats.probes = [probe('start', data.start, START), probe('target', data.target, TARGET)];
     if (main) stats.probes.push(probe('path', main.points[Math.floor(main.points.length / 2)], null));
-    if (!stats.ready) {
-      stats.build_ms = performance.now() - started;
-      stats.ready_ms = performance.now();  // since navigation started
-    }
+    stats.phases_ms = phases;
     stats.ready = true;
     document.getElementById('sprout-stats').textContent = JSON.stringify(stats);
     document.documentElement.setAttribute('data-ready', '1');
@@ -402,8 +411,13 @@
         palette: PALETTE.map(hex) },
       el: el, fmt: fmt
     });
+    lap('panel');
     fitView();
     render();
+    // What a reader waits for: the first frame drawn (the probes publish() adds are the test's).
+    lap('first_frame');
+    stats.build_ms = performance.now() - started;
+    stats.ready_ms = performance.now();  // since navigation started
     publish();
   } catch (err) {
     stats.error = String(err && err.message || err);
