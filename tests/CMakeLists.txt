@@ -113,17 +113,21 @@ set_tests_properties(package.cmake_export PROPERTIES
 
 # The 3-D page (--html) in headless chromium (tests/browser/): a binary of its own, so that a
 # machine without chromium reports these cases skipped by their exit code (77) rather than
-# passing them. Each case starts and stops its own browser, a few seconds each.
-add_executable(sprout_browser_tests doctest_main.cpp browser/test_scene_browser.cpp)
-target_include_directories(sprout_browser_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(sprout_browser_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
-target_link_libraries(sprout_browser_tests PRIVATE doctest::doctest nlohmann_json::nlohmann_json
-                      GDAL::GDAL sprout_warnings)
-target_compile_definitions(sprout_browser_tests PRIVATE
-  SPROUT_SHARED_DATA_DIR="${SPROUT_SHARED_DATA_DIR}"
-  SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
-add_dependencies(sprout_browser_tests sprout)
-doctest_discover_tests(sprout_browser_tests
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
+# passing them. Each case starts and stops its own browser, a few seconds each. Not built under
+# the sanitizers: chromium is not instrumented, and what they would check of sprout, writing the
+# page, test_scene_html.cpp checks there; three browser starts would only lengthen that stage.
+if(NOT SPROUT_SANITIZE)
+  add_executable(sprout_browser_tests doctest_main.cpp browser/test_scene_browser.cpp)
+  target_include_directories(sprout_browser_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(sprout_browser_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  target_link_libraries(sprout_browser_tests PRIVATE doctest::doctest
+                        nlohmann_json::nlohmann_json GDAL::GDAL sprout_warnings)
+  target_compile_definitions(sprout_browser_tests PRIVATE
+    SPROUT_SHARED_DATA_DIR="${SPROUT_SHARED_DATA_DIR}"
+    SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
+  add_dependencies(sprout_browser_tests sprout)
+  doctest_discover_tests(sprout_browser_tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
+endif()
