@@ -1,7 +1,6 @@
 #include "sprout/bench/bench_scene.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace sprout {
 
@@ -16,10 +15,9 @@ SceneData bench_scene(const BenchResult& r, const Scenario& scenario) {
   SceneData data;
   data.title = "sprout bench: " + scenario.name + ", the best path of each seeder";
   for (const BenchRun* run : best) {
-    char z[64];
-    std::snprintf(z, sizeof z, " (seed %llu, Z %.1f)", static_cast<unsigned long long>(run->seed),
-                  run->best.total);
-    data.paths.push_back({run->seeder + z, "seeder", run->best_path, true});
+    // The page adds each path's Z and route to its label.
+    const std::string label = run->seeder + " (seed " + std::to_string(run->seed) + ")";
+    data.paths.push_back({label, "seeder", run->best_path, true});
   }
   return data;
 }

@@ -7,8 +7,8 @@
 
 namespace sprout {
 
-// One path per seeder (and per refined row) with a feasible run, labelled with its Z, the best
-// first; seeders without one are left out. Every path is shown when the page opens.
+// One path per seeder (and per refined row) with a feasible run, labelled with its seed, the
+// best first; seeders without one are left out. Every path is shown when the page opens.
 SceneData bench_scene(const BenchResult& result, const Scenario& scenario);
 
 }  // namespace sprout

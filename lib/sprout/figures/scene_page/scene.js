@@ -33,7 +33,9 @@
     return { w: window.innerWidth, h: window.innerHeight };
   }
 
-  var state = { exaggeration: 1, colourBy: 'cost', showDanger: true, showTerrain: true };
+  // A benchmark's paths are told apart by colour first; a plan's path by what it costs.
+  var bench = data.paths.some(function (p) { return p.role === 'seeder'; });
+  var state = { exaggeration: 1, colourBy: bench ? 'path' : 'cost' };
   var renderer, camera, controls, scene, world, pathGroup, markerGroup, highlight;
   var built = { exaggeration: 1, terrainTriangles: 0, threatMeshes: 0, threatTriangles: 0, tubeTriangles: 0 };
   var extent = boundsExtent();

@@ -59,6 +59,10 @@
       });
       label.title = text;
       label.setAttribute('data-path', String(i));
+      // The path's own colour, which "colour paths by: path" draws it in.
+      var mark = el('span', { 'class': 'swatch' });
+      mark.style.background = view.colours.palette[i % view.colours.palette.length];
+      label.insertBefore(mark, label.childNodes[1]);
       panel.appendChild(label);
     });
     if (!data.paths.length) panel.appendChild(el('div', { 'class': 'note' }, 'none'));
@@ -81,6 +85,7 @@
     [['cost', 'cost along the path'], ['path', 'path']].forEach(function (o) {
       select.appendChild(el('option', { value: o[0] }, o[1]));
     });
+    select.value = state.colourBy;
     select.addEventListener('change', function () { state.colourBy = select.value; view.rebuild(); });
     colour.appendChild(select);
     panel.appendChild(colour);
