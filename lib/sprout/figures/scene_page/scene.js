@@ -160,7 +160,8 @@
           mesh.scale.set(m[0], m[0], m[0]);
         } else {
           mesh.position.set(t.center[0], t.center[1], (t.z[0] + t.z[1]) / 2);
-          mesh.scale.set(m[0], m[0], t.z[1] - t.z[0]);
+          // The danger zone a hair taller: coplanar caps would flicker (z-fighting).
+          mesh.scale.set(m[0], m[0], (t.z[1] - t.z[0]) * (m[1] === danger ? 1.002 : 1));
         }
         m[2].add(mesh);
         built.threatMeshes++;
