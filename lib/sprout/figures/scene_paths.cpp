@@ -47,17 +47,17 @@ void threat_figures(const Scenario& s, const Vec3& p, double& clearance, double&
   }
 }
 
-json finite_or_null(double v, double per_unit) {
+json rounded_or_null(double v, double per_unit) {
   return std::isfinite(v) ? json(scene_round(v, per_unit)) : json(nullptr);
 }
 
-json evaluation_json(const Evaluation& e) {
+json scene_evaluation(const Evaluation& e) {
   json terms = json::array();
   for (const auto& t : e.terms) {
     terms.push_back(
-        {{"name", t.name}, {"weight", t.weight}, {"value", finite_or_null(t.value, 1e3)}});
+        {{"name", t.name}, {"weight", t.weight}, {"value", rounded_or_null(t.value, 1e3)}});
   }
-  json out = {{"z", finite_or_null(e.total, 1e3)},
+  json out = {{"z", rounded_or_null(e.total, 1e3)},
               {"feasible", e.feasible},
               {"terms", std::move(terms)},
               {"max_yaw_deg", scene_round(e.safety.max_yaw_deg, 100)},
@@ -85,7 +85,7 @@ json scene_path_json(const Objective& objective, const ScenePath& path, std::siz
     agl.push_back(scene_round(p[j].z() - s.ground(p[j].x(), p[j].y()), 100));
     double c = 0, t = 0;
     threat_figures(s, p[j], c, t);
-    clearance.push_back(finite_or_null(c, 100));
+    clearance.push_back(rounded_or_null(c, 100));
     level.push_back(scene_round(t, 1000));
     yaw.push_back(scene_round(yaw_deg[j], 100));
     // The pitch of the leg out of the waypoint; the target's is the leg into it.
@@ -104,7 +104,7 @@ json scene_path_json(const Objective& objective, const ScenePath& path, std::siz
           {"role", path.role},
           {"visible", path.visible},
           {"route", route_of(s, p)},
-          {"evaluation", evaluation_json(objective.evaluate(p))},
+          {"evaluation", scene_evaluation(objective.evaluate(p))},
           {"points", std::move(points)},
           {"agl", std::move(agl)},
           {"clearance", std::move(clearance)},
