@@ -20,7 +20,10 @@
       return;
     }
     box.appendChild(el('div', { 'class': 'z' }, zLine(main, view.fmt)));
-    var e = main.evaluation, notes = [main.label + ', route ' + (main.route || '(no threats)')];
+    // A route has a symbol per threat: with hundreds, its start stands for it (the tip of the
+    // path list has it whole).
+    var route = main.route.length > 40 ? main.route.slice(0, 40) + '\u2026 (' + main.route.length + ' threats)' : main.route;
+    var e = main.evaluation, notes = [main.label + ', route ' + (route || '(no threats)')];
     notes.push('max turn ' + view.fmt(e.max_yaw_deg) + '\u00b0, max pitch ' + view.fmt(e.max_pitch_deg) + '\u00b0');
     box.appendChild(el('div', {}, notes.join(' \u00b7 ')));
     if (main.broken_segments > 0) {
