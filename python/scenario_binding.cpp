@@ -49,6 +49,16 @@ void bind_scenario(py::module_& m) {
           [](const PyScenario& s, double x, double y) { return s.scenario->ground(x, y); },
           py::arg("x"), py::arg("y"), "Terrain height under (x, y), m (0 without terrain)")
       .def(
+          "absolute_path",
+          [](const PyScenario& s, const Array& path) {
+            Waypoints p = to_waypoints(path, "path");
+            agl_to_absolute(*s.scenario, p);
+            return to_array(p);
+          },
+          py::arg("path"),
+          "An (n, 3) path whose z are heights above the terrain, with z made absolute (z + "
+          "ground(x, y), the cost model's terrain lookup; sprout eval --agl)")
+      .def(
           "to_dict", [](const PyScenario& s) { return to_python(scenario_to_json(*s.scenario)); },
           "The complete scenario document, defaults written out")
       .def("__repr__", [](const PyScenario& s) {

@@ -27,6 +27,20 @@ class PluginTest(unittest.TestCase):
         self.assertTrue(r["feasible"])
         self.assertEqual(r["weights"]["climb_energy"], 3)
 
+    def test_with_a_scenario_that_names_its_plugin_and_weighs_its_term(self):
+        document = sprout.load_scenario("paper").to_dict()
+        document["plugins"] = [os.environ["SPROUT_EXAMPLE_PLUGIN"]]
+        document["weights"]["climb_energy"] = 2.5
+        scenario = sprout.scenario_from_dict(document)
+        objective = sprout.Objective(scenario)  # the scenario's plugin (loaded once per process)
+        self.assertIn("climb_energy", objective.term_names)
+        self.assertEqual(objective.weights["climb_energy"], 2.5)
+        # Heights above the terrain made absolute with the cost model's lookup.
+        path = scenario.straight_path(5)
+        above = path.copy()
+        above[:, 2] -= [scenario.ground(x, y) for x, y in path[:, :2]]
+        self.assertTrue((abs(scenario.absolute_path(above) - path) < 1e-9).all())
+
     def test_refusals(self):
         wrong = os.path.join(os.environ["SPROUT_TEST_PLUGIN_DIR"],
                              "libsprout_test_plugin_wrong_version.so")
