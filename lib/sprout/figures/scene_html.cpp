@@ -3,32 +3,10 @@
 #include "sprout/figures/scene_html.hpp"
 
 #include "sprout/figures/scene_assets.hpp"
+#include "sprout/figures/svg_writer.hpp"
 
 namespace sprout {
 namespace {
-
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // Inside <script>, "</script" ends the element and "<!--" changes how the rest is read: every
 // "<" is written as the JSON escape \u003c, which JSON.parse reads back. ASCII only
@@ -61,7 +39,8 @@ std::string scene_html(const Objective& objective, const SceneData& data) {
   page.reserve(scene_three_js().size() + (std::size_t{1} << 20));
   page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   page += "<meta name=\"generator\" content=\"sprout\">\n";
-  page += "<title>" + html_escaped(data.title) + "</title>\n<style>\n";
+  // The SVG writer's XML escaping: every entity it writes is HTML's too.
+  page += "<title>" + svg::escape(data.title) + "</title>\n<style>\n";
   page += scene_page_css();
   page += "</style>\n</head>\n<body>\n";
   page += "<canvas id=\"view\"></canvas>\n<div id=\"title\"></div>\n<div id=\"panel\"></div>\n";
