@@ -1,11 +1,12 @@
 #include "sprout/pipeline/plan_setup.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 namespace sprout {
 namespace {
 
-constexpr const char* kRefinePrefix = "refine.";
+constexpr std::string_view kRefinePrefix = "refine.";
 
 void validate_time_limit(double seconds, const char* field) {
   // NaN fails the first test too.
@@ -37,7 +38,7 @@ std::vector<std::string> refiner_aliases() {
 
 void PlanSetup::add_setting(const std::string& assignment) {
   const bool to_refiner = assignment.rfind(kRefinePrefix, 0) == 0;
-  const std::string rest = to_refiner ? assignment.substr(7) : assignment;
+  const std::string rest = to_refiner ? assignment.substr(kRefinePrefix.size()) : assignment;
   const auto eq = rest.find('=');
   OptionSetting setting;
   setting.target = to_refiner ? OptionSetting::Target::refiner : OptionSetting::Target::seeder;
@@ -65,28 +66,34 @@ std::string PlanSetup::refiner_method() const {
 
 void validate_iterations(std::size_t iterations) {
   if (iterations < 1 || iterations > kMaxIterations) {
-    throw InputError("iterations", "must be between 1 and 10000000");
+    throw InputError("iterations", "must be between 1 and " + std::to_string(kMaxIterations));
   }
 }
 
 void validate_spline(std::size_t control_points, int degree) {
-  if (degree < 1 || degree > kMaxDegree) throw InputError("degree", "must be between 1 and 7");
-  if (control_points < std::max<std::size_t>(3, static_cast<std::size_t>(degree) + 1) ||
-      control_points > kMaxControlPoints) {
-    throw InputError("control_points", "must be between max(3, degree + 1) and 1000");
+  if (degree < 1 || degree > kMaxDegree) {
+    throw InputError("degree", "must be between 1 and " + std::to_string(kMaxDegree));
+  }
+  // A clamped B-spline of degree p needs p + 1 control points, and a path at least 3.
+  const std::size_t fewest = std::max<std::size_t>(3, static_cast<std::size_t>(degree) + 1);
+  if (control_points < fewest || control_points > kMaxControlPoints) {
+    throw InputError("control_points", "must be between " + std::to_string(fewest) + " and " +
+                                           std::to_string(kMaxControlPoints) + " for degree " +
+                                           std::to_string(degree));
   }
 }
 
 void validate_threads(std::size_t threads) {
   if (threads > kMaxRefineThreads) {
-    throw InputError("threads", "must be between 0 (one per core) and 256");
+    throw InputError("threads",
+                     "must be between 0 (one per core) and " + std::to_string(kMaxRefineThreads));
   }
 }
 
 void PlanSetup::validate() const {
   validate_iterations(iterations);
   if (candidates < 1 || candidates > kMaxCandidates) {
-    throw InputError("candidates", "must be between 1 and 100");
+    throw InputError("candidates", "must be between 1 and " + std::to_string(kMaxCandidates));
   }
   validate_spline(control_points, degree);
   validate_time_limit(time_limit, "time_limit");

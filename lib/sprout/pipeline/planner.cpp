@@ -5,6 +5,7 @@
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
+#include "sprout/pipeline/plan_setup.hpp"
 
 namespace sprout {
 namespace {
@@ -41,9 +42,7 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   if (!(request.seed_time_share > 0 && request.seed_time_share <= 1)) {
     throw InputError("seed_time_share", "must be in (0, 1]");
   }
-  if (request.threads > kMaxRefineThreads) {
-    throw InputError("threads", "must be between 0 (one per core) and 256");
-  }
+  validate_threads(request.threads);
   require_defined_waypoints(*problem.objective);
   const auto started = std::chrono::steady_clock::now();
   PlanResult out;

@@ -60,7 +60,9 @@ Candidate judge(const Problem& problem, const Candidate& seed, const RefinePropo
   std::optional<Candidate> first, best;
   std::size_t taken = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!unusable(problem, points[i].control_points).empty()) continue;
+    const bool usable =
+        i == 0 ? first_unusable.empty() : unusable(problem, points[i].control_points).empty();
+    if (!usable) continue;
     Candidate c = scored(problem, seed, points[i].control_points);
     if (c.evaluation.feasible && (!best || c.evaluation.total < best->evaluation.total)) {
       best = c;
