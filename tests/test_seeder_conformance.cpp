@@ -11,6 +11,7 @@
 #include "conformance_registry.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
+#include "seeder_verdicts.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/path/bspline.hpp"
 #include "sprout/path/route.hpp"
@@ -24,8 +25,8 @@ using test::paper_problem;
 
 SeedResult run(const std::string& name, const Problem& problem, std::uint64_t seed, Budget budget) {
   const SeederRegistry registry = test::conformance_registry();
-  return registry.create(name, registry.default_options(name))
-      ->seed(problem, SeedRequest{seed, budget, 5});
+  return test::seed_for_verdict(*registry.create(name, registry.default_options(name)), problem,
+                                seed, budget);
 }
 
 Problem walled_in_problem() {
@@ -47,84 +48,34 @@ const SeedResult& cached_run(const std::string& name, const Problem& problem) {
 TEST_CASE("seeder conformance: every built-in seeder") {
   const SeederRegistry registry = test::conformance_registry();
   const Problem problem = paper_problem();
-  const Scenario& s = problem.scenario();
   for (const std::string& name : registry.names()) {
     CAPTURE(name);
     const SeedResult& r = cached_run(name, problem);
-
+    const auto seeder = registry.create(name, registry.default_options(name));
+    // Each verdict is empty when its property holds (seeder_verdicts.hpp).
     SUBCASE("finds a feasible path on the paper scenario") {
-      REQUIRE(r.found());
-      CHECK(r.candidates.front().evaluation.feasible);
-      CHECK(std::isfinite(r.candidates.front().evaluation.total));
+      CHECK(test::seeder_found_verdict(r) == "");
     }
     SUBCASE("paths have N waypoints from start to target, control points pinned") {
-      for (const auto& c : r.candidates) {
-        CHECK(c.path.size() == s.evaluation.samples);
-        CHECK(c.path.front() == s.start);
-        CHECK((c.path.back() - s.target).norm() < 1e-9);
-        CHECK(c.control_points.size() >= problem.spline.control_points);
-        CHECK((c.control_points.front() - s.start).norm() < 1e-9);
-        CHECK((c.control_points.back() - s.target).norm() < 1e-9);
-        // The candidate's evaluation is the exact one of its path.
-        CHECK(c.evaluation.total == doctest::Approx(problem.objective->evaluate(c.path).total));
-      }
+      CHECK(test::seeder_paths_verdict(problem, r) == "");
     }
     SUBCASE("every candidate's control points reproduce its path, which refiners start from") {
-      for (const auto& c : r.candidates) {
-        const Waypoints sampled =
-            BSplineBasis(c.control_points.size(), problem.spline.degree, s.evaluation.samples)
-                .evaluate(c.control_points);
-        double deviation = 0;
-        for (std::size_t i = 0; i < sampled.size(); ++i) {
-          deviation = std::max(deviation, (sampled[i] - c.path[i]).norm());
-        }
-        const Evaluation e = problem.objective->evaluate(sampled);
-        CAPTURE(c.control_points.size());
-        CHECK(deviation < 1e-9);
-        REQUIRE(e.feasible);
-        CHECK(std::fabs(e.total - c.evaluation.total) <= 1e-9 * c.evaluation.total);
-      }
+      CHECK(test::seeder_control_points_verdict(problem, r) == "");
     }
     SUBCASE("candidates are feasible, at most k, each on a route of its own") {
-      CHECK(r.candidates.size() <= 5);
-      for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-        CHECK(r.candidates[i].evaluation.feasible);
-        CHECK(r.candidates[i].route == route_of(s, r.candidates[i].path));
-        for (std::size_t j = i + 1; j < r.candidates.size(); ++j) {
-          CHECK(r.candidates[i].route != r.candidates[j].route);
-        }
-      }
+      CHECK(test::seeder_routes_verdict(problem, r) == "");
     }
-    SUBCASE("history has one entry per iteration and ends at the best") {
-      CHECK(r.iterations == 50);
-      REQUIRE(r.history.size() == r.iterations);
-      if (r.found()) CHECK(r.history.back() == r.candidates.front().evaluation.total);
+    SUBCASE("history has one entry per iteration, never rises and ends at the best") {
+      CHECK(test::seeder_history_verdict(r, 50) == "");
     }
     SUBCASE("the same seed gives the same result; another seed another") {
-      const SeedResult again = run(name, problem, 7, Budget{50, 0, 0});
-      REQUIRE(again.candidates.size() == r.candidates.size());
-      for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-        CHECK(again.candidates[i].path == r.candidates[i].path);
-      }
-      CHECK(again.history == r.history);
-      CHECK(again.evaluations == r.evaluations);
-      const SeedResult other = run(name, problem, 8, Budget{50, 0, 0});
-      REQUIRE(other.found());
-      CHECK(other.candidates.front().path != r.candidates.front().path);
+      CHECK(test::seeder_seed_verdict(*seeder, problem, r, Budget{50, 0, 0}) == "");
     }
     SUBCASE("stops at an evaluation budget") {
-      const SeedResult b = run(name, problem, 7, Budget{100000, 40, 0});
-      CHECK(b.stop_reason == "evaluations");
-      CHECK(b.evaluations >= 40);
-      // It may finish the iteration it was in, never start another.
-      const double per_iteration =
-          static_cast<double>(b.evaluations) / static_cast<double>(b.iterations);
-      CHECK(static_cast<double>(b.evaluations) < 40 + per_iteration + 2);
+      CHECK(test::seeder_evaluation_budget_verdict(*seeder, problem) == "");
     }
     SUBCASE("stops at a time budget") {
-      const SeedResult b = run(name, problem, 7, Budget{100000000, 0, 0.05});
-      CHECK(b.stop_reason == "time");
-      CHECK(b.iterations < 100000000);
+      CHECK(test::seeder_time_budget_verdict(*seeder, problem) == "");
     }
   }
 }
