@@ -1,13 +1,16 @@
 // The conformance suite every refiner of the built-in registry must pass: from MSPGPP seeds it
-// returns a feasible path no worse than the best seed, deterministically, within its budget, and a
-// faulty objective ends in a clear status with the seed kept, never a crash.
+// returns a feasible path, deterministically, within its budget, lowers the median best Z by a
+// stated amount (a no-op cannot), and a faulty objective ends in a clear status with the seed
+// kept, never a crash. test_refiner_verdicts.cpp shows that each verdict rejects a broken refiner.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "faulty_term.hpp"
+#include "refiner_verdicts.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
@@ -18,14 +21,9 @@ namespace {
 
 using test::paper_problem;
 
-const std::vector<Candidate>& mspgpp_seeds() {
-  static const std::vector<Candidate> seeds = [] {
-    const SeederRegistry registry = builtin_seeder_registry();
-    const Problem problem = paper_problem();
-    return registry.create("mspgpp", registry.default_options("mspgpp"))
-        ->seed(problem, SeedRequest{4, Budget{30, 0, 0}, 3})
-        .candidates;
-  }();
+// MSPGPP's best candidate of each of three seedings (refiner_verdicts.hpp), grown once.
+const std::vector<Candidate>& gain_seeds() {
+  static const std::vector<Candidate> seeds = test::gain_verdict_seeds(paper_problem());
   return seeds;
 }
 
@@ -42,41 +40,32 @@ using test::FaultyTerm;
 TEST_CASE("refiner conformance: every built-in refiner") {
   const RefinerRegistry registry = builtin_refiner_registry();
   const Problem problem = paper_problem();
-  const auto& seeds = mspgpp_seeds();
-  REQUIRE_FALSE(seeds.empty());
+  const auto& seeds = gain_seeds();
+  REQUIRE(seeds.size() == 3);
   REQUIRE_FALSE(registry.names().empty());
+  // Each verdict is empty when its property holds (refiner_verdicts.hpp).
   for (const std::string& name : registry.names()) {
     CAPTURE(name);
-    const RefineResult r = refine_with(name, problem, seeds);
-    REQUIRE(r.reports.size() == seeds.size());
-    REQUIRE_FALSE(r.candidates.empty());
-    const Candidate& best = r.candidates.front();
-    CHECK(best.evaluation.feasible);
-    CHECK(best.evaluation.total <= seeds.front().evaluation.total);
-    // What it returns is the exact evaluation of its path, with the ends pinned.
-    CHECK(best.evaluation.total == doctest::Approx(problem.objective->evaluate(best.path).total));
-    CHECK(best.path.front() == problem.scenario().start);
-    CHECK((best.path.back() - problem.scenario().target).norm() < 1e-9);
-    for (std::size_t i = 0; i < r.reports.size(); ++i) {
-      const RefineReport& rep = r.reports[i];
-      CHECK(rep.before == seeds[i].evaluation.total);
-      CHECK(rep.after <= rep.before);
-      CHECK_FALSE(rep.status.empty());
-      CHECK_FALSE(rep.message.empty());
-    }
-    // Deterministic.
-    const RefineResult again = refine_with(name, problem, seeds);
-    CHECK(again.candidates.front().path == best.path);
-    // An evaluation budget holds (a little slack for a line search finishing its step).
-    const RefineResult small = refine_with(name, problem, {seeds.front()}, RefineBudget{50, 0, 0});
-    CHECK(small.reports.front().evaluations <= 60);
-    CHECK(small.candidates.front().evaluation.total <= seeds.front().evaluation.total);
+    const auto refiner = registry.create(name, registry.default_options(name));
+    const RefineResult r = refiner->refine(problem, seeds, RefineBudget{});
+    CHECK(test::refiner_contract_verdict(problem, seeds, r) == "");
+    // A real gain: a refiner that does nothing, or whose proposals are all refused, gains 0.
+    const auto& capabilities = registry.info(name).capabilities;
+    const bool derivative_free = std::find(capabilities.begin(), capabilities.end(),
+                                           "derivative_free") != capabilities.end();
+    const double gain = test::refiner_median_gain(r);
+    MESSAGE(name << ": median best Z " << 100 * gain << " % lower");
+    CHECK(test::refiner_gain_verdict(gain, derivative_free ? test::kDerivativeFreeRefinerMinGain
+                                                           : test::kGradientRefinerMinGain) == "");
+    CHECK(test::refiner_determinism_verdict(r, refiner->refine(problem, seeds, RefineBudget{})) ==
+          "");
+    CHECK(test::refiner_budget_verdict(*refiner, problem, seeds.front()) == "");
   }
 }
 
 TEST_CASE("refiner conformance: a faulty objective keeps the seed and says why") {
   const RefinerRegistry registry = builtin_refiner_registry();
-  const auto& seeds = mspgpp_seeds();
+  const auto& seeds = gain_seeds();
   for (bool throws : {true, false}) {
     auto objective = std::make_shared<Objective>(test::paper());
     objective->add_term(std::make_shared<FaultyTerm>(throws), 1.0);
