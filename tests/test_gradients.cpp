@@ -1,6 +1,7 @@
 // Analytic gradients against central finite differences (relative error <= 1e-5): every cost
-// term's surrogate, the feasibility penalty, the constraints, and the chain rule through the
-// B-spline to the flat control-point vector.
+// term's surrogate (by the cost-term battery's verdict and tolerance, term_verdicts.hpp), the
+// feasibility penalty, the constraints, and the chain rule through the B-spline to the flat
+// control-point vector.
 #include <doctest/doctest.h>
 
 #include <set>
@@ -12,6 +13,7 @@
 #include "sprout/objective/gradient_check.hpp"
 #include "sprout/objective/objective.hpp"
 #include "sprout/objective/standard_terms.hpp"
+#include "term_verdicts.hpp"
 
 using namespace sprout;
 
@@ -67,8 +69,7 @@ TEST_CASE("gradient: each standard term's surrogate matches finite differences")
          std::vector<const CostTerm*>{&length, &altitude, &threat, &maneuver}) {
       CAPTURE(term->name());
       CAPTURE(seed);
-      const GradientCheck r = check_term_gradient(*term, *s, path, kStep);
-      CHECK(r.relative_error <= kTolerance);
+      CHECK(test::term_gradient_verdict(*term, *s, path) == "");
     }
   }
 }
