@@ -1,5 +1,5 @@
-// The smooth surrogate agrees with the exact Z on feasible paths (within 1 %), and is exact where
-// the model has no kink.
+// The smooth surrogate agrees with the exact Z on feasible paths (the spec: within 1 %; here to
+// five times the measured gap), and is exact where the model has no kink.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -12,6 +12,18 @@
 #include "sprout/objective/standard_terms.hpp"
 
 using namespace sprout;
+
+namespace {
+
+// The spec promises the surrogate within 1 % of Z on feasible paths (docs/cost-model.md); these
+// paths keep much closer. Measured on them (2026-12-17): Z within 5.2e-5 (the worst of 39 paths,
+// which the first test logs), Z3 within 1.4e-4 (seeds 2, 5, 9: 1.4e-4, 1.2e-4, 1.3e-4). Each
+// tolerance is 5 times that, so a change that loosens the surrogate tenfold fails here long
+// before it breaks the spec's 1 %.
+constexpr double kSurrogateTolerance = 2.5e-4;
+constexpr double kThreatSurrogateTolerance = 7e-4;
+
+}  // namespace
 
 TEST_CASE("surrogate: within 1 % of the exact Z on feasible paths of the paper scenario") {
   const auto s = test::paper();
@@ -26,7 +38,7 @@ TEST_CASE("surrogate: within 1 % of the exact Z on feasible paths of the paper s
     const double z = objective.surrogate(path, nullptr);
     worst = std::max(worst, std::fabs(z - e.total) / e.total);
     CAPTURE(seed);
-    CHECK(z == doctest::Approx(e.total).epsilon(0.01));
+    CHECK(z == doctest::Approx(e.total).epsilon(kSurrogateTolerance));
     CHECK(feasibility_penalty(*s, path, nullptr) == 0.0);
   }
   MESSAGE("worst relative gap over " << feasible << " feasible paths: " << worst);
@@ -52,14 +64,15 @@ TEST_CASE("surrogate: Z1 is exact, Z2 and Z4 within their smoothing widths") {
   CHECK(std::fabs(z4 - z4s) <= per_angle * o.angle_smoothing * 2 * segments);
 }
 
-TEST_CASE("surrogate: Z3 agrees with the exact threat term within 1 %") {
+TEST_CASE("surrogate: Z3 agrees with the exact threat term (within 1 %, here 7e-4)") {
   const auto s = test::paper();
   for (unsigned seed : {2u, 5u, 9u}) {
     const Waypoints path = test::paper_route(*s, 15.0, seed);
     const double exact = ThreatTerm().value(*s, path);
     REQUIRE(exact > 0);
     CAPTURE(seed);
-    CHECK(ThreatTerm().surrogate(*s, path, nullptr) == doctest::Approx(exact).epsilon(0.01));
+    CHECK(ThreatTerm().surrogate(*s, path, nullptr) ==
+          doctest::Approx(exact).epsilon(kThreatSurrogateTolerance));
   }
 }
 
