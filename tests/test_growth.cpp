@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <numeric>
 
+#include "binomial_bound.hpp"
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/growth.hpp"
 #include "plant_growth/light_field.hpp"
@@ -21,6 +23,12 @@ using sprout::test::small_scenario;
 namespace {
 
 constexpr int kSeeds = 20;
+
+// Seeds to run: kSeeds, or SPROUT_MEASURE_SEEDS when set, to measure a rate by hand.
+int growth_seed_count() {
+  const char* n = std::getenv("SPROUT_MEASURE_SEEDS");
+  return n ? std::max(1, std::atoi(n)) : kSeeds;
+}
 
 // The paper's growth: always toward the brightest cube.
 GrowthParams pgpp() {
@@ -43,11 +51,11 @@ bool collides_with_threat(const Scenario& s, const Waypoints& path) {
   return false;
 }
 
-// Runs seeds 1..kSeeds; checks every path found ends where it must; returns how many reached.
-int reached_count(const Scenario& s, const GrowthParams& p, bool check_hard_radius) {
+// Runs seeds 1..n; checks every path found ends where it must; returns how many reached.
+int reached_count(const Scenario& s, const GrowthParams& p, bool check_hard_radius, int n) {
   int reached = 0;
   double ms = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
+  for (int seed = 1; seed <= n; ++seed) {
     Rng rng(static_cast<std::uint64_t>(seed));
     const auto t0 = std::chrono::steady_clock::now();
     const GrowthOutcome out = grow(s, p, rng);
@@ -62,7 +70,7 @@ int reached_count(const Scenario& s, const GrowthParams& p, bool check_hard_radi
     for (std::size_t i = 1; i < path.size(); ++i) CHECK(path[i] != path[i - 1]);
     if (check_hard_radius) CHECK_FALSE(collides_with_threat(s, path));
   }
-  MESSAGE("mean time per run " << ms / kSeeds << " ms (not asserted)");
+  MESSAGE("mean time per run " << ms / n << " ms (not asserted)");
   return reached;
 }
 
@@ -96,13 +104,23 @@ double angle_between(const Vec3& a, const Vec3& b) {
 }  // namespace
 
 TEST_CASE("growth: PGPP and MSPGPP reach the target on the paper scenario") {
+  // Model: each seed's run reaches the target independently at a rate p. Measured by hand
+  // (SPROUT_MEASURE_SEEDS=1000 build/bin/sprout_tests -tc="growth: PGPP*"): 1000 of 1000 for
+  // both, so p is taken as 0.997, the rule-of-three lower 95 % bound (1 - 3/1000). The floor is
+  // the count that kSeeds runs at that rate fall below with probability <= 1e-3: 18 of 20.
+  constexpr double kPgppRate = 0.997, kMspgppRate = 0.997;
+  const int n = growth_seed_count();
   const auto s = sprout::test::paper();
-  const int pgpp_reached = reached_count(*s, pgpp(), false);
-  const int mspgpp_reached = reached_count(*s, mspgpp(), true);
-  MESSAGE("PGPP reached the target in " << pgpp_reached << "/" << kSeeds << " runs, MSPGPP in "
-                                        << mspgpp_reached << "/" << kSeeds);
-  CHECK(pgpp_reached >= 15);
-  CHECK(mspgpp_reached >= 15);
+  const int pgpp_reached = reached_count(*s, pgpp(), false, n);
+  const int mspgpp_reached = reached_count(*s, mspgpp(), true, n);
+  MESSAGE("PGPP reached the target in " << pgpp_reached << "/" << n << " runs, MSPGPP in "
+                                        << mspgpp_reached << "/" << n);
+  if (n != kSeeds) return;  // a measurement: the counts above are its result
+  // P(X <= 17) ~ C(20,3) 0.003^3 = 3.1e-5 <= 1e-3 < P(X <= 18) = 1 - 0.997^20 - 20 (0.003)
+  // 0.997^19 = 1.6e-3.
+  REQUIRE(test::binomial_floor(kSeeds, kPgppRate, 1e-3) == 18);
+  CHECK(pgpp_reached >= test::binomial_floor(kSeeds, kPgppRate, 1e-3));
+  CHECK(mspgpp_reached >= test::binomial_floor(kSeeds, kMspgppRate, 1e-3));
 }
 
 TEST_CASE("growth: the same seed grows the same path") {

@@ -3,7 +3,6 @@
 
 #include "seed_fixtures.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -190,21 +189,4 @@ TEST_CASE("rrt: parameters out of range are refused") {
   p = RrtParams{};
   p.goal_bias = 1.5;
   CHECK_THROWS_AS(build_tree(s, obstacles, p, rng), std::invalid_argument);
-}
-
-TEST_CASE("rrt: time of one tree build on the paper scenario (reported, not asserted)") {
-  const auto s = test::paper();
-  const ObstacleModel obstacles(*s, true);
-  double ms = 0;
-  std::size_t samples = 0, nodes = 0;
-  for (int seed = 1; seed <= kSeeds; ++seed) {
-    Rng rng(static_cast<std::uint64_t>(seed));
-    const auto t0 = std::chrono::steady_clock::now();
-    const RrtTree tree = build_tree(*s, obstacles, RrtParams{}, rng);
-    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    samples += tree.samples;
-    nodes += tree.nodes.size();
-  }
-  MESSAGE("mean per build: " << ms / kSeeds << " ms, " << samples / kSeeds << " samples, "
-                             << nodes / kSeeds << " nodes");
 }
