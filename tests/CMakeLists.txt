@@ -92,6 +92,15 @@ if(SPROUT_PYTHON_MODULE_DIR)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${SPROUT_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;SPROUT_CLI=$<TARGET_FILE:sprout>;SPROUT_EXAMPLE_PLUGIN=$<TARGET_FILE:sprout_example_plugin>;SPROUT_TEST_PLUGIN_DIR=$<TARGET_FILE_DIR:sprout_test_plugin_wrong_version>")
   endforeach()
+else()
+  # Without the module the suites are still listed, and CTest counts them as skipped, so that a
+  # build without pybind11 (or with SPROUT_BUILD_PYTHON=OFF) says what it did not test.
+  foreach(suite module scipy plugins pagmo)
+    add_test(NAME python.${suite}
+             COMMAND ${CMAKE_COMMAND} -E echo
+                     "SKIPPED: the Python module is not built (SPROUT_BUILD_PYTHON off, or no pybind11 / python3-dev)")
+    set_tests_properties(python.${suite} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endforeach()
 endif()
 
 # The installed package: `cmake --install` this build into a prefix under the build folder, then

@@ -1,6 +1,7 @@
 // Every command in a ```sh block of the user docs is run as written, so that the docs stay true:
 // in a fresh folder, with examples/ read from the repository, each must exit 0 (or the code its
-// line names with "# exits N"). Commands on the team's DEM run only when ../shared is there.
+// line names with "# exits N"). Commands on the team's DEM are a test of their own, skipped
+// (and counted as skipped by CTest) when ../shared is not there.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
@@ -55,21 +56,20 @@ std::string with_examples(const std::string& command) {
   return out + command.substr(at);
 }
 
-TEST_CASE("docs: every sprout command in the user docs runs as written") {
+namespace {
+
+// Runs every example of the user docs whose use of the shared DEM is `on_dem`; returns how many.
+std::size_t run_doc_examples(bool on_dem) {
   TempDir dir;
-  const bool have_dem = !shared_dem().empty();
   std::size_t ran = 0;
   for (const char* doc : {"docs/cli.md", "README.md", "docs/missions.md", "docs/scenario-format.md",
                           "docs/routes.md"}) {
     const auto path = std::filesystem::path(SPROUT_SOURCE_DIR) / doc;
     REQUIRE(std::filesystem::exists(path));
     for (const auto& e : sh_examples(path)) {
+      if (contains(e.command, "paper-dem") != on_dem) continue;
       CAPTURE(doc);
       CAPTURE(e.command);
-      if (contains(e.command, "paper-dem") && !have_dem) {
-        MESSAGE("not run without ../shared/data: " << e.command);
-        continue;
-      }
       const std::string command = "cd " + quoted(dir.path().string()) + " && " +
                                   quoted(SPROUT_CLI_PATH) + " " + with_examples(e.command) +
                                   " >/dev/null 2>" + quoted(dir.file("stderr.txt").string()) +
@@ -82,5 +82,17 @@ TEST_CASE("docs: every sprout command in the user docs runs as written") {
       ++ran;
     }
   }
-  CHECK(ran >= 15);
+  return ran;
+}
+
+}  // namespace
+
+TEST_CASE("docs: every sprout command in the user docs runs as written") {
+  CHECK(run_doc_examples(false) >= 15);
+}
+
+// The examples on the team's DEM: skipped, and counted so by CTest, where ../shared is absent.
+TEST_CASE("docs: every sprout command on the shared DEM runs as written") {
+  SPROUT_SKIP_WITHOUT_SHARED_DEM(dem);
+  CHECK(run_doc_examples(true) >= 1);
 }
