@@ -2,7 +2,7 @@
 // medians over seeds on `paper` (test_strategies.cpp checks each switch's mechanism on one run).
 //
 // Why the margins hold (docs/algorithms.md, "The seeder alone and its ablation", 10 seeds x 200
-// iterations): in each pair below but the last, every one of the 10 runs of the better variant
+// iterations): in each pair below, every one of the 10 runs of the better variant
 // scored below every one of the 10 runs of the worse, by at least the factor quoted, and each
 // test asks for a smaller factor. Model: the runs of a seed are independent draws; a run "crosses"
 // when it lands beyond the asked factor. 0 of 10 runs crossed, so the rate q of crossing is below
