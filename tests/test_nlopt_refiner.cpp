@@ -14,6 +14,7 @@
 #include "nlopt/nlopt_refiner.hpp"
 #include "scenario_fixtures.hpp"
 #include "seed_fixtures.hpp"
+#include "spec_tolerance.hpp"
 #include "sprout/io/scenario_io.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
@@ -104,7 +105,7 @@ TEST_CASE("nlopt refiner: each algorithm keeps a feasible best no worse than the
     CHECK(best.evaluation.feasible);
     CHECK(best.evaluation.total <= best_seed);
     CHECK(best.evaluation.total ==
-          doctest::Approx(seeds.problem.objective->evaluate(best.path).total));
+          test::spec_exact(seeds.problem.objective->evaluate(best.path).total));
     for (std::size_t i = 0; i < r.reports.size(); ++i) {
       const RefineReport& report = r.reports[i];
       CAPTURE(report.message);

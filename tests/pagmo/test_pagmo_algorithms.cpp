@@ -14,6 +14,7 @@
 #include <pagmo/utils/multi_objective.hpp>
 
 #include "pagmo_fixtures.hpp"
+#include "spec_tolerance.hpp"
 #include "sprout/pagmo/mspgpp_algorithm.hpp"
 #include "sprout/pagmo/refine_algorithm.hpp"
 
@@ -116,7 +117,7 @@ TEST_CASE("pagmo algorithms: pagmo's GACO on the constrained form reaches g <= 0
   CHECK(p.feasibility_f(pop.get_f()[i]));
   const Evaluation e = udp.model().objective().evaluate(udp.model().path(pop.get_x()[i].data()));
   CHECK(e.feasible);
-  CHECK(pop.get_f()[i][0] == doctest::Approx(e.total));
+  CHECK(pop.get_f()[i][0] == test::spec_exact(e.total));
 }
 
 TEST_CASE("pagmo algorithms: MSPGPP seeds a multi-objective population") {

@@ -5,6 +5,7 @@
 
 #include "cli_runner.hpp"
 #include "pagmo_fixtures.hpp"
+#include "spec_tolerance.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/pagmo/algorithm_catalogue.hpp"
 #include "sprout/pagmo/pagmo_seeder.hpp"
@@ -45,7 +46,7 @@ TEST_CASE("pagmo seeders: pagmo's CMA-ES finds a feasible path on the paper scen
   const Candidate& best = r.candidates.front();
   const Evaluation e = test::paper_problem().objective->evaluate(best.path);
   CHECK(e.feasible);
-  CHECK(e.total == doctest::Approx(best.evaluation.total));
+  CHECK(e.total == test::spec_exact(best.evaluation.total));
   // It searches, not only keeps its start: the best beats the initial population's.
   CHECK(r.history.back() < r.history.front());
 }
