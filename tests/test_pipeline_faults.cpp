@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "conformance_registry.hpp"
@@ -33,6 +34,8 @@ class FailingTerm final : public CostTerm {
   bool has_gradient() const override { return true; }
   double value(const Scenario&, const Waypoints&) const override { return next(); }
   double surrogate(const Scenario&, const Waypoints&, Waypoints*) const override { return next(); }
+  // Its healthy value is 0 on every path: pagmo's seeders take it with that bound.
+  std::optional<double> feasible_bound(const Scenario&) const override { return 0.0; }
 
  private:
   double next() const {
@@ -103,14 +106,8 @@ TEST_CASE("faults: a cost term that starts throwing or returning NaN mid-run") {
       const auto seeder = seeders.create(seeder_name, seeders.default_options(seeder_name));
       // How many calls the seeding makes (it is deterministic), from a healthy run.
       auto counting = std::make_shared<FailingTerm>(mode, 1L << 40);
-      try {
-        plan_path(problem_with(counting), *seeder, nullptr, small_request());
-      } catch (const InputError& e) {
-        // pagmo seeders refuse a weighted term without a bound (docs/pagmo.md): a clear refusal.
-        MESSAGE(seeder_name << " refuses the test's term: " << e.what());
-        CHECK(e.field() == "seeder");
-        continue;
-      }
+      // pagmo's seeders too: the term gives its bound (CostTerm::feasible_bound).
+      REQUIRE_NOTHROW(plan_path(problem_with(counting), *seeder, nullptr, small_request()));
       const long seeding_calls = (1L << 40) - counting->left();
 
       // Failing half-way through the seeding: what was found before the fault stands.
