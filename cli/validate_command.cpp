@@ -4,8 +4,10 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "plugin_options.hpp"
 #include "scenario_argument.hpp"
 #include "sprout/io/scenario_io.hpp"
+#include "sprout/report/plan_report.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -13,6 +15,7 @@ namespace {
 struct ValidateOptions {
   std::string scenario = "paper";
   bool json = false;
+  std::vector<std::string> plugins;  // --plugin FILE, besides the scenario's own "plugins"
 };
 
 void print_summary(const Scenario& s) {
@@ -70,12 +73,26 @@ Command add_validate_command(CLI::App& app) {
       app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
   add_scenario_argument(*command, options->scenario);
   command->add_flag("--json", options->json, "Print the summary as JSON");
+  add_plugin_option(*command, options->plugins);
   return {command, [options] {
-            const Scenario s = resolve_scenario(options->scenario);
+            const auto s = std::make_shared<const Scenario>(resolve_scenario(options->scenario));
+            // The objective as plan would build it: the plugins load, every weight the scenario
+            // names has its term, and every term fits the scenario's evaluation.samples.
+            const auto objective = objective_with_plugins(s, options->plugins);
+            require_defined_waypoints(*objective);
             if (options->json) {
-              emit_json(summary_json(s), "");
+              nlohmann::json j = summary_json(*s);
+              j["weights"] = weights_to_json(*objective);
+              emit_json(j, "");
             } else {
-              print_summary(s);
+              print_summary(*s);
+              std::cout << "  weights ";
+              const char* separator = " ";
+              for (const auto& t : objective->terms()) {
+                std::cout << separator << t.term->name() << " " << std::defaultfloat << t.weight;
+                separator = ", ";
+              }
+              std::cout << "\n";
             }
             return 0;
           }};

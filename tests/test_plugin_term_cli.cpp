@@ -61,10 +61,25 @@ TEST_CASE("plugin term cli: the scenario weighs a plugin term and names its plug
   }
   CHECK(listed);
 
-  // A weight for a term no loaded plugin has: one clean error naming the field.
+  // validate builds the objective as plan does: the scenario's plugin, its weight.
+  const Run valid = run_sprout(dir, "validate " + quoted(scenario));
+  check_clean(valid);
+  REQUIRE(valid.code == 0);
+  CHECK(contains(valid.out, "climb_energy 2.5"));
+  const Run valid_json = run_sprout(dir, "validate --json " + quoted(scenario));
+  REQUIRE(valid_json.code == 0);
+  CHECK(parse_json(valid_json.out).at("weights").at("climb_energy") == 2.5);
+
+  // A weight for a term no loaded plugin has: one clean error naming the field, from eval and
+  // from validate alike.
   const std::string orphan = paper_with(dir, {{"weights", {{"climb_energy", 2.5}}}});
   const Run bad = run_sprout(dir, "eval " + quoted(orphan) + " --straight");
   check_bad_input(bad, {"weights.climb_energy", "no cost term of that name"});
+  check_bad_input(run_sprout(dir, "validate " + quoted(orphan)),
+                  {"weights.climb_energy", "no cost term of that name"});
+  // With the plugin given on the command line, the same file is valid.
+  CHECK(run_sprout(dir, "validate " + quoted(orphan) + " --plugin " + quoted(kClimbPlugin)).code ==
+        0);
 }
 
 TEST_CASE("plugin term cli: eval --agl reads z as heights above the terrain") {
