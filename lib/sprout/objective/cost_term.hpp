@@ -47,8 +47,8 @@ class CostTerm {
     return std::nullopt;
   }
   // The number of waypoints the term is defined for (SPSO's cost: start, 10 nodes and the end,
-  // 12); 0: any. An objective refuses a scenario whose evaluation.samples differs, and a path of
-  // another length is unusable for it.
+  // 12); 0: any. Planning refuses a scenario whose evaluation.samples differs
+  // (require_defined_waypoints, objective.hpp), and a path of another length is unusable for it.
   virtual std::size_t defined_waypoints() const { return 0; }
 };
 
