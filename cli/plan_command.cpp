@@ -134,6 +134,11 @@ Command add_plan_command(CLI::App& app) {
                    "Evaluations per refined candidate")
       ->capture_default_str();
   command
+      ->add_option("--shortcut-evaluations", o->setup.shortcut_evaluations,
+                   "Exact evaluations of the control-point shortcut before each candidate's "
+                   "refinement (0: none)")
+      ->capture_default_str();
+  command
       ->add_option("--threads", o->setup.threads,
                    "Threads of the seeding and candidates refined at once (0: one per core); the "
                    "result is the same")

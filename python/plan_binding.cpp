@@ -90,7 +90,7 @@ void bind_plan(py::module_& m) {
       [](const py::object& problem, const std::string& seeder, const std::string& refiner,
          std::uint64_t seed, std::size_t iterations, std::size_t evaluations,
          std::size_t candidates, std::size_t control_points, int degree, double time_limit,
-         std::size_t refine_evaluations, double refine_time_limit,
+         std::size_t refine_evaluations, double refine_time_limit, std::size_t shortcut_evaluations,
          const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options,
          std::size_t threads, const std::string& html) {
         PlanSetup setup;
@@ -105,6 +105,7 @@ void bind_plan(py::module_& m) {
         setup.time_limit = time_limit;
         setup.refine_evaluations = refine_evaluations;
         setup.refine_time_limit = refine_time_limit;
+        setup.shortcut_evaluations = shortcut_evaluations;
         setup.threads = threads;
         return plan(problem, std::move(setup), options, refine_options, html);
       },
@@ -112,8 +113,9 @@ void bind_plan(py::module_& m) {
       py::arg("seed") = 1, py::arg("iterations") = 200, py::arg("evaluations") = 0,
       py::arg("candidates") = 5, py::arg("control_points") = 12, py::arg("degree") = 3,
       py::arg("time_limit") = 0.0, py::arg("refine_evaluations") = 2000,
-      py::arg("refine_time_limit") = 0.0, py::arg("options") = py::none(),
-      py::arg("refine_options") = py::none(), py::arg("threads") = 0, py::arg("html") = "",
+      py::arg("refine_time_limit") = 0.0, py::arg("shortcut_evaluations") = 200,
+      py::arg("options") = py::none(), py::arg("refine_options") = py::none(),
+      py::arg("threads") = 0, py::arg("html") = "",
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
       "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
       "threads: threads of the seeding and candidates refined at once (0: one per core); the "

@@ -91,6 +91,8 @@ PlanRequest small_request() {
   PlanRequest r;
   r.seeding = {1, {20, 0, 0}, 3};
   r.refine_budget = {300, 0, 0};
+  // The refiners' faults are judged against the seeds themselves, with no shortcut between.
+  r.shortcut_evaluations = 0;
   return r;
 }
 

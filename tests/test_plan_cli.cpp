@@ -53,6 +53,13 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
     CHECK(c.at("after").get<double>() <= c.at("before").get<double>());
     CHECK_FALSE(c.at("status").get<std::string>().empty());
   }
+  // The refiner started from the control-point shortcut of the seeds: between the two in cost.
+  const json& shortcut = refine.at("shortcut");
+  CHECK(shortcut.at("status") == "ok");
+  CHECK(shortcut.at("evaluations").get<int>() >= 1);
+  CHECK(shortcut.at("cost").get<double>() <= seed.at("cost").get<double>());
+  CHECK(refine.at("cost").get<double>() <= shortcut.at("cost").get<double>());
+  CHECK(j.at("timing_ms").contains("shortcut"));
   CHECK(j.at("seed_path").size() == 100);
 }
 

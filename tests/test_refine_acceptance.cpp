@@ -56,6 +56,9 @@ PlanRequest acceptance_request() {
   PlanRequest r;
   r.seeding = {4, {30, 0, 0}, 3};
   r.threads = 1;
+  // Acceptance is judged against the seeds themselves, with no shortcut between (its own tests:
+  // test_control_shortcut.cpp).
+  r.shortcut_evaluations = 0;
   return r;
 }
 

@@ -121,6 +121,7 @@ PlanAssembly build_plan(const PlanSetup& setup, const SeederRegistry& seeders,
   out.spline = {setup.control_points, setup.degree};
   out.request.seeding = {setup.seed, {setup.iterations, setup.evaluations, 0}, setup.candidates};
   out.request.refine_budget = {setup.refine_evaluations, 0, setup.refine_time_limit};
+  out.request.shortcut_evaluations = setup.shortcut_evaluations;
   out.request.time_limit = setup.time_limit;
   out.request.threads = setup.threads;
   return out;

@@ -6,6 +6,7 @@
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
+#include "sprout/pipeline/refine_acceptance.hpp"
 
 namespace sprout {
 namespace {
@@ -73,13 +74,34 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
 
   if (refiner && out.found()) {
     RefineBudget budget = request.refine_budget;
-    const double left = request.time_limit > 0 ? request.time_limit - seconds_since(started) : 0;
+    double left = request.time_limit > 0 ? request.time_limit - seconds_since(started) : 0;
     if (request.time_limit > 0 && left <= 0) {
       out.refine_stage.status = "skipped";
       out.refine_stage.message = "no time left for refinement within --time-limit";
     } else {
       const std::size_t n = out.candidates.size();
       const std::size_t threads = refine_threads(*refiner, request.threads, n);
+      if (request.shortcut_evaluations > 0) {
+        // A tenth of the time left at most, shared as the refinement's is.
+        const std::size_t rounds = (n + threads - 1) / threads;
+        const double each = request.time_limit > 0 ? 0.1 * left / static_cast<double>(rounds) : 0;
+        const auto shortcut_started = std::chrono::steady_clock::now();
+        try {
+          out.shortcut = shortcut_candidates(problem, out.candidates, request.shortcut_evaluations,
+                                             each, request.threads);
+          out.candidates = out.shortcut->candidates;
+          rank_candidates(out.candidates);
+        } catch (const InputError&) {
+          throw;
+        } catch (const std::exception& e) {  // e.g. a user's cost term that throws
+          out.shortcut.reset();
+          out.shortcut_stage.status = "failed";
+          out.shortcut_stage.message =
+              std::string("the shortcut failed; the seeds stand: ") + e.what();
+        }
+        out.shortcut_stage.seconds = seconds_since(shortcut_started);
+        if (request.time_limit > 0) left = std::max(left - out.shortcut_stage.seconds, 1e-3);
+      }
       if (request.time_limit > 0) {
         // Each thread takes the next candidate as it finishes one, so the refine stage lasts at
         // most ceil(n / threads) candidates' budgets end to end (left / n with one thread).

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "sprout/pipeline/control_shortcut.hpp"
 #include "sprout/pipeline/refiner.hpp"
 #include "sprout/pipeline/seeder.hpp"
 
@@ -13,6 +14,10 @@ namespace sprout {
 struct PlanRequest {
   SeedRequest seeding;         // seed, the seeder's budget and k (its threads are `threads`)
   RefineBudget refine_budget;  // per candidate
+  // When refining: exact evaluations per candidate of the control-point shortcut that runs
+  // between seeding and refinement (control_shortcut.hpp); 0: none, refinement starts from the
+  // seeds themselves.
+  std::size_t shortcut_evaluations = 200;
   // The whole plan, seconds (0: none). When refining, the seeder may use at most
   // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
   double time_limit = 0;
@@ -32,8 +37,9 @@ struct StageOutcome {
 
 struct PlanResult {
   SeedResult seeding;                      // as the seeder returned it (candidates before refining)
+  std::optional<ShortcutStage> shortcut;   // when the shortcut ran (the refiner's starting points)
   std::optional<RefineResult> refinement;  // when a refiner ran
-  StageOutcome seed_stage, refine_stage;
+  StageOutcome seed_stage, shortcut_stage, refine_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first
   double seconds = 0;                 // the whole plan
   // When no path reached the target at all: why the straight start-target line fails, as a

@@ -1,5 +1,6 @@
 #include "sprout/report/plan_json.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "sprout/io/evaluation_json.hpp"
@@ -13,6 +14,13 @@ using nlohmann::json;
 double best_cost(const std::vector<Candidate>& candidates) {
   return candidates.empty() ? std::numeric_limits<double>::infinity()
                             : candidates.front().evaluation.total;
+}
+
+// The lowest exact Z of candidates in any order (+inf when none is feasible).
+double cheapest(const std::vector<Candidate>& candidates) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& c : candidates) best = std::min(best, c.evaluation.total);
+  return best;
 }
 
 json stage_json(const char* stage, const std::string& method, const StageOutcome& outcome,
@@ -73,6 +81,17 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
         result.refinement ? best_cost(result.candidates) : std::numeric_limits<double>::infinity(),
         evaluations);
     stage["candidates"] = reports;
+    if (result.shortcut || result.shortcut_stage.status != "ok") {
+      // The control-point shortcut the refiner started from (control_shortcut.hpp).
+      stage["shortcut"] = {
+          {"status", result.shortcut_stage.status},
+          {"message", result.shortcut_stage.message},
+          {"cost", finite_or_null(result.shortcut ? cheapest(result.shortcut->candidates)
+                                                  : std::numeric_limits<double>::infinity())},
+          {"evaluations", result.shortcut ? result.shortcut->evaluations : 0},
+          {"shortcuts", result.shortcut ? result.shortcut->shortcuts : 0}};
+      timing["shortcut"] = result.shortcut_stage.seconds * 1000.0;
+    }
     stages.push_back(stage);
     timing["refine"] = result.refine_stage.seconds * 1000.0;
     timing["refine_candidates"] = refine_times;
