@@ -34,7 +34,7 @@ bool edge_feasible(const Scenario& s, const Vec3& a, const Vec3& b) {
 TEST_CASE("rrt: every tree edge is clear and at most one step long") {
   const auto s = test::paper();
   const ObstacleModel obstacles(*s, true);
-  const RrtParams params;
+  const RrtParams params = with_derived_step({}, *s);  // the paper's 25 m
   for (int seed = 1; seed <= kSeeds; ++seed) {
     CAPTURE(seed);
     Rng rng(static_cast<std::uint64_t>(seed));
@@ -57,7 +57,7 @@ TEST_CASE("rrt: every tree edge is clear and at most one step long") {
 TEST_CASE("rrt: the raw path runs start to target along tree edges of at most one step") {
   const auto s = test::paper();
   const ObstacleModel obstacles(*s, true);
-  const RrtParams params;
+  const RrtParams params = with_derived_step({}, *s);  // the paper's 25 m
   int reached = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     CAPTURE(seed);
@@ -181,7 +181,7 @@ TEST_CASE("rrt: parameters out of range are refused") {
   const ObstacleModel obstacles(s, true);
   Rng rng(1);
   RrtParams p;
-  p.step = 0;
+  p.step = -1;  // 0 is "derived from the scenario"
   CHECK_THROWS_AS(build_tree(s, obstacles, p, rng), std::invalid_argument);
   p = RrtParams{};
   p.max_samples = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "plant_growth/avoidance_cone.hpp"
+#include "plant_growth/growth_scale.hpp"
 #include "plant_growth/light_field.hpp"
 #include "sprout/path/obstacle_model.hpp"
 
@@ -34,15 +35,19 @@ Vec3 unit(const Vec3& v) {
   return n > 0 ? Vec3(v / n) : Vec3::Zero();
 }
 
-const GrowthParams& checked(const GrowthParams& p) {
+// The parameters as given (lengths >= 0, 0: derived), with the derived lengths filled in.
+GrowthParams derived_and_checked(const GrowthParams& p, const Scenario& scenario) {
   auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("plant growth: ") + what);
   };
-  require(std::isfinite(p.search_radius) && p.search_radius > 0, "search_radius must be > 0");
-  require(std::isfinite(p.bond) && p.bond > 0, "bond must be > 0");
-  require(std::isfinite(p.step) && p.step > 0, "step must be > 0");
+  require(std::isfinite(p.search_radius) && p.search_radius >= 0, "search_radius must be >= 0");
+  require(std::isfinite(p.bond) && p.bond >= 0, "bond must be >= 0");
+  require(std::isfinite(p.step) && p.step >= 0, "step must be >= 0");
   require(p.branch_age > 0, "branch_age must be > 0");
-  return p;
+  const GrowthParams d = with_derived_lengths(p, scale_of(scenario));
+  require(d.search_radius > 0 && d.bond > 0 && d.step > 0,
+          "the scenario gives no positive search_radius, bond and step: set them");
+  return d;
 }
 
 class Run {
@@ -200,9 +205,9 @@ class Run {
 
 Grower::Grower(const Scenario& scenario, const GrowthParams& params)
     : scenario_(scenario),
-      params_(checked(params)),
+      params_(derived_and_checked(params, scenario)),
       model_(scenario, params.threat_sphere),
-      lattice_(params.search_radius, params.bond) {}
+      lattice_(params_.search_radius, params_.bond) {}
 
 GrowthOutcome Grower::grow(Rng& rng, std::size_t max_cycles) const {
   GrowthParams params = params_;

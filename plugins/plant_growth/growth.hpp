@@ -16,18 +16,22 @@ namespace sprout::plant_growth {
 
 struct GrowthParams {
   // Light field (eqs. 13-15): cubes of side `bond` within radius `search_radius` of a bud.
-  double search_radius = 50.0;  // d, m
-  double bond = 10.0;           // cube side, m
-  double shadow_factor = 0.5;   // light of a cube whose line of sight to the target a threat blocks
+  // Lengths left at 0 are derived from the scenario (growth_scale.hpp): on the paper's map 50 m,
+  // 10 m and a step of 20 m.
+  double search_radius = 0;    // d, m
+  double bond = 0;             // cube side, m
+  double shadow_factor = 0.5;  // light of a cube whose line of sight to the target a threat blocks
   // Growth vector (eq. 17), on unit vectors: K1 toward the brightest cube, K2 toward the target,
   // K3 along the bud's previous growth.
   double k1 = 2.0, k2 = 0.1, k3 = 0.1;
-  double step = 20.0;  // length of one growth, m
+  double step = 0;  // length of one growth, m
   // Branching (step 3, eq. 16): every `branch_age` growths a bud may spawn a new bud with
   // probability `branch_probability`, toward a cube drawn with probability Lsum / sum Lsum.
   int branch_age = 8;
   double branch_probability = 0.2;
-  int max_age = 150;  // cycles a bud lives: 150 growths of 20 m are 3 km, three times the map
+  // Cycles a bud lives: 150 growths are three times the start-target distance at the derived
+  // step (50 growths across), as 150 growths of 20 m are on the paper's map.
+  int max_age = 150;
   std::size_t max_buds = 16;  // at most this many live buds grow per cycle (the brightest)
   std::size_t max_cycles = 2000;
   // Strategies (the switches that turn PGPP into MSPGPP).
@@ -57,8 +61,9 @@ struct GrowthOutcome {
 // scenario's check-node spacing, so a path is clear of them node by node (with threat_sphere it
 // passes assess_safety's threat check). A path is nullopt when every bud died (age > max_age) or
 // max_cycles ran out; a search range with no cube (search_radius too small for bond) lights
-// nothing and grows nothing. Throws std::invalid_argument when search_radius, bond or step is not
-// positive and finite, or branch_age is not positive.
+// nothing and grows nothing. search_radius, bond and step left at 0 are derived from the scenario
+// (growth_scale.hpp). Throws std::invalid_argument when one is negative or not finite, or
+// branch_age is not positive.
 GrowthOutcome grow(const Scenario& scenario, const GrowthParams& params, Rng& rng);
 
 // What the runs of one seeding share: the parameters (checked once, as grow() checks them), the
@@ -74,6 +79,8 @@ class Grower {
   GrowthOutcome grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles = 0) const;
   // Whether a node may stand at p (ObstacleModel::free_point).
   bool free_point(const Vec3& p) const { return model_.free_point(p); }
+  // The parameters the runs use: the given ones with the derived lengths filled in.
+  const GrowthParams& params() const { return params_; }
 
  private:
   const Scenario& scenario_;

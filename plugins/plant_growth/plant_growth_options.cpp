@@ -4,14 +4,18 @@ namespace sprout::plant_growth {
 namespace {
 
 // The defaults are GrowthParams' own, the ones this implementation settled on
-// (docs/algorithms.md).
+// (docs/algorithms.md), the lengths derived from the scenario.
 OptionTable<GrowthParams> growth_options() {
   using G = GrowthParams;
   OptionTable<G> t;
-  t.real("search_radius", &G::search_radius, 5, 1000,
-         "radius d of the light search around a bud, m (eq. 13)")
-      .real("bond", &G::bond, 1, 200, "side of the light cubes, m (eq. 13)")
-      .real("step", &G::step, 1, 500, "length of one growth, m")
+  // The lengths' defaults are 0, derived from the scenario (growth_scale.hpp); the ranges hold
+  // what the derivation gives for start and target up to 5000 km apart.
+  t.real("search_radius", &G::search_radius, 0, 1e5,
+         "radius d of the light search around a bud, m (eq. 13); 0: 5 bond")
+      .real("bond", &G::bond, 0, 1e5,
+            "side of the light cubes, m (eq. 13); 0: min(step/2, band/6, smallest R_hard/2)")
+      .real("step", &G::step, 0, 1e5,
+            "length of one growth, m; 0: 20 m x start-target distance / 993.7 m (the paper's)")
       .real("k1", &G::k1, 0, 100,
             "weight of the phototropic pull toward the brightest cube (eq. 17)")
       .real("k2", &G::k2, 0, 100, "weight of the pull toward the target (eq. 17)")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -49,6 +50,52 @@ double length_bound(const Objective& objective, const SeedRecorder& recorder) {
   double best = kInfinity;
   for (const Candidate& c : recorder.pool()) best = std::min(best, c.evaluation.total);
   return b1 > 0 ? best / b1 : kInfinity;
+}
+
+// The lengths the options left at 0, as the grower derived them (for the report).
+void note_derived_lengths(const GrowthParams& given, const GrowthParams& used, SeedResult& r) {
+  if (given.search_radius == 0) r.derived_options.emplace_back("search_radius", used.search_radius);
+  if (given.bond == 0) r.derived_options.emplace_back("bond", used.bond);
+  if (given.step == 0) r.derived_options.emplace_back("step", used.step);
+}
+
+std::string metres_text(double m) {
+  char text[64];
+  if (m >= 10000) {
+    std::snprintf(text, sizeof text, "%.1f km", m / 1000);
+  } else {
+    std::snprintf(text, sizeof text, "%.4g m", m);
+  }
+  return text;
+}
+
+// x to two significant figures, as a value to type ("400", "0.25").
+std::string two_figures(double x) {
+  if (!(x > 0)) return "0";
+  const double unit = std::pow(10.0, std::floor(std::log10(x)) - 1);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.10g", std::round(x / unit) * unit);
+  return text;
+}
+
+// What to change when no growth run reached the target. A bud lives max_age growths: when those
+// cannot span the start-target distance, the step (or max_age) is what blocks; otherwise the
+// growth met obstacles it could not pass, and a finer step or more runs may find the way.
+std::string growth_advice(const Scenario& s, const GrowthParams& p, std::size_t iterations) {
+  const double distance = (s.target - s.start).norm();
+  const double reach = p.max_age * p.step;
+  if (reach < distance) {
+    // A step that crosses the distance in a third of a bud's life, as the derived one does.
+    return "its buds live max_age = " + std::to_string(p.max_age) +
+           " growths of step = " + metres_text(p.step) + " (" + metres_text(reach) +
+           "), short of the " + metres_text(distance) +
+           " from start to target; try --set step=" + two_figures(3 * distance / p.max_age) +
+           " or a larger --set max_age";
+  }
+  return "the growth, in steps of " + metres_text(p.step) +
+         ", found no way past the obstacles; try --set step=" + two_figures(p.step / 2) +
+         " (finer growth passes narrower gaps), --iterations " + std::to_string(2 * iterations) +
+         " or another --seeder";
 }
 
 }  // namespace
@@ -101,6 +148,7 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
   std::vector<std::uint64_t> run_seeds(kRoundRuns);
   std::vector<std::optional<Vec3>> patches(kRoundRuns);
   std::vector<GrowthOutcome> outcomes(kRoundRuns);
+  bool reached_any = false;
   while (recorder.may_continue()) {
     const std::size_t runs = std::min(kRoundRuns, recorder.iterations_left());
     const double bound = length_bound(*problem.objective, recorder);
@@ -123,6 +171,7 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
       if (!patches[t] && outcome.path) {
         longest_in_light = std::max(longest_in_light, outcome.cycles);
       }
+      reached_any = reached_any || outcome.path.has_value();
       if (outcome.path && !offer_grown(recorder, *outcome.path) && unsmoothed.size() < k) {
         unsmoothed.push_back(*outcome.path);
       }
@@ -132,7 +181,10 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
   if (recorder.pool().empty()) {
     for (const Waypoints& raw : unsmoothed) offer_last_resort(recorder, raw);
   }
-  return recorder.finish();
+  SeedResult result = recorder.finish();
+  note_derived_lengths(growth_, grower.params(), result);
+  if (!reached_any) result.advice = growth_advice(s, grower.params(), result.iterations);
+  return result;
 }
 
 namespace {

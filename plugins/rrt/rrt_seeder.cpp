@@ -1,6 +1,7 @@
 #include "rrt/rrt_seeder.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sprout/path/bspline.hpp"
 #include "sprout/pipeline/seed_recorder.hpp"
@@ -22,22 +23,38 @@ SeedResult RrtSeeder::seed(const Problem& problem, const SeedRequest& request) c
   const ObstacleModel obstacles(s, /*threat_sphere=*/true);
   SeedRecorder recorder(problem, request);
   Rng rng(request.seed);
+  const RrtParams tree_params = with_derived_step(params_.tree, s);
+  bool reached_any = false;
   while (recorder.may_continue()) {
     Rng tree_rng = rng.split();
-    const RrtTree tree = build_tree(s, obstacles, params_.tree, tree_rng);
+    const RrtTree tree = build_tree(s, obstacles, tree_params, tree_rng);
+    reached_any = reached_any || tree.path.has_value();
     if (tree.path && !(params_.smoothing && std::isfinite(offer_smoothed(recorder, *tree.path)))) {
       recorder.offer_path(resample_by_arc_length(*tree.path, s.evaluation.samples));
     }
     recorder.end_iteration();
   }
-  return recorder.finish();
+  SeedResult result = recorder.finish();
+  if (params_.tree.step == 0) result.derived_options.emplace_back("step", tree_params.step);
+  if (!reached_any) {
+    // A tree gives up after max_samples samples: more of them, or longer edges, reach further.
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "no tree of %zu samples with edges of %.4g m reached the target; try --set "
+                  "max_samples=%zu, --set step=%.4g or --iterations %zu",
+                  tree_params.max_samples, tree_params.step, 4 * tree_params.max_samples,
+                  2 * tree_params.step, 2 * result.iterations);
+    result.advice = text;
+  }
+  return result;
 }
 
 namespace {
 
 OptionTable<RrtParams> tree_options() {
   OptionTable<RrtParams> t;
-  t.real("step", &RrtParams::step, 1, 500, "longest tree edge, m (the paper's step size)")
+  t.real("step", &RrtParams::step, 0, 1e5,
+         "longest tree edge, m; 0: 25 m (the paper's) x start-target distance / 993.7 m")
       .integer("max_samples", &RrtParams::max_samples, 1, 1000000,
                "samples one tree build may draw before it gives up")
       .real("goal_bias", &RrtParams::goal_bias, 0, 1, "chance that a sample is the target itself");

@@ -50,11 +50,17 @@ Waypoints path_to_root(const RrtTree& tree, std::size_t leaf) {
 
 }  // namespace
 
-RrtTree build_tree(const Scenario& scenario, const ObstacleModel& obstacles,
-                   const RrtParams& params, Rng& rng) {
-  if (!(params.step > 0) || !std::isfinite(params.step)) {
-    throw std::invalid_argument("rrt: step must be positive and finite");
+RrtParams with_derived_step(RrtParams params, const Scenario& scenario) {
+  if (params.step == 0) params.step = scaled_from_paper(kPaperRrtStep, scale_of(scenario));
+  return params;
+}
+
+RrtTree build_tree(const Scenario& scenario, const ObstacleModel& obstacles, const RrtParams& given,
+                   Rng& rng) {
+  if (!(given.step >= 0) || !std::isfinite(given.step)) {
+    throw std::invalid_argument("rrt: step must be >= 0 (0: derived) and finite");
   }
+  const RrtParams params = with_derived_step(given, scenario);
   if (params.max_samples == 0) throw std::invalid_argument("rrt: max_samples must be positive");
   if (!(params.goal_bias >= 0 && params.goal_bias <= 1)) {
     throw std::invalid_argument("rrt: goal_bias must be in [0, 1]");

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string_view>
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
+#include "sprout/path/bspline.hpp"
+#include "sprout/path/route.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
 
 namespace sprout {
@@ -21,6 +24,26 @@ double tighter(double a, double b) {
   return std::min(a, b);
 }
 
+constexpr const char* kStraightLineFails = "the straight start-target line fails: ";
+
+// The straight start-target line as a candidate: the problem's B-spline with its control points
+// evenly along the line (whose samples lie on it), scored exactly.
+Candidate straight_line_candidate(const Problem& problem) {
+  const Scenario& s = problem.scenario();
+  const std::size_t n = s.evaluation.samples;
+  const std::size_t m = problem.spline.control_points;
+  Candidate c;
+  if (problem.spline.degree >= 1 && m >= static_cast<std::size_t>(problem.spline.degree) + 1) {
+    c.control_points = straight_path(s, m);
+    c.path = BSplineBasis(m, problem.spline.degree, n).evaluate(c.control_points);
+  } else {
+    c.path = straight_path(s, n);
+  }
+  c.evaluation = problem.objective->evaluate(c.path);
+  c.route = route_of(s, c.path);
+  return c;
+}
+
 }  // namespace
 
 std::string PlanResult::failure_reason() const {
@@ -28,9 +51,19 @@ std::string PlanResult::failure_reason() const {
   if (seed_stage.status == "failed") return "no feasible path: " + seed_stage.message;
   const std::string in = " in " + std::to_string(seeding.iterations) + " iteration(s)";
   const Candidate* least = seeding.best_infeasible.empty() ? nullptr : &seeding.best_infeasible[0];
-  if (!least) {
-    return "no feasible path: no path reached the target" + in +
-           (straight_line_hint.empty() ? "" : "; " + straight_line_hint);
+  if (!least || straight_line_reported) {
+    const std::string advice =
+        seeding.advice.empty()
+            ? "try --iterations " + std::to_string(2 * seeding.iterations) + " or another --seeder"
+            : seeding.advice;
+    std::string line = straight_line_hint;
+    if (straight_line_reported) {
+      line = line.empty() ? "the straight start-target line is reported instead"
+                          : "the straight start-target line is reported instead; it fails: " +
+                                line.substr(std::string_view(kStraightLineFails).size());
+    }
+    return "no feasible path: no path reached the target" + in + ": " + advice +
+           (line.empty() ? "" : "; " + line);
   }
   return "no feasible path" + in +
          "; the least infeasible one is reported: " + first_infeasibility(least->evaluation);
@@ -62,12 +95,13 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   out.seed_stage.seconds = seconds_since(started);
   out.candidates = out.seeding.candidates;
   if (!out.found() && out.seeding.best_infeasible.empty()) {
-    const Scenario& s = problem.scenario();
-    const Evaluation line = problem.objective->evaluate(straight_path(s, s.evaluation.samples));
-    for (const auto& v : line.safety.violations) {
+    // Nothing reached the target: the straight line stands in as the least infeasible path, so
+    // that the report, the figures and the message show what blocks the way.
+    out.seeding.best_infeasible.push_back(straight_line_candidate(problem));
+    out.straight_line_reported = true;
+    for (const auto& v : out.seeding.best_infeasible.front().evaluation.safety.violations) {
       out.straight_line_hint +=
-          (out.straight_line_hint.empty() ? "the straight start-target line fails: " : "; ") +
-          v.message;
+          (out.straight_line_hint.empty() ? kStraightLineFails : "; ") + v.message;
     }
   }
 

@@ -31,7 +31,10 @@ struct StageOutcome {
 };
 
 struct PlanResult {
-  SeedResult seeding;                      // as the seeder returned it (candidates before refining)
+  // As the seeder returned it (candidates before refining); when it had no path at all (none
+  // reached the target, or it failed), best_infeasible holds the straight start-target line,
+  // scored exactly, and straight_line_reported is set.
+  SeedResult seeding;
   std::optional<RefineResult> refinement;  // when a refiner ran
   StageOutcome seed_stage, refine_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first
@@ -39,8 +42,11 @@ struct PlanResult {
   // When no path reached the target at all: why the straight start-target line fails, as a
   // hint to what blocks the way (empty otherwise).
   std::string straight_line_hint;
+  bool straight_line_reported = false;
   bool found() const { return !candidates.empty(); }
-  // "no feasible path..." and why, in one sentence (empty when found()).
+  // "no feasible path..." and why, in one sentence (empty when found()): when nothing reached
+  // the target, the seeder's advice on what to change (SeedResult::advice) and what blocks the
+  // straight line.
   std::string failure_reason() const;
 };
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sprout/objective/objective.hpp"
@@ -63,6 +64,12 @@ struct SeedResult {
   double seconds = 0;
   std::size_t infeasible_offers = 0;  // candidates that scored infeasible by the exact model
   std::string stop_reason;            // "iterations", "evaluations" or "time"
+  // The options left at their "derived from the scenario" value (0) and what the seeder derived
+  // for this scenario, by option name (for the report: docs/algorithms.md, "Defaults that scale").
+  std::vector<std::pair<std::string, double>> derived_options;
+  // When nothing reached the target: what to change, in the seeder's words ("try --set step=..."),
+  // for the planner's message. Empty when the seeder has no advice.
+  std::string advice;
   bool found() const { return !candidates.empty(); }
   // The first iteration (1-based) from which the history stays within `tolerance` (relative) of
   // its final value; 0 when nothing feasible was found.

@@ -53,6 +53,16 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
   out["seeder"] = labels.seeder;
   out["seed"] = labels.seed;
   out["options"] = labels.seeder_options;
+  // Options left at 0 ("derived from the scenario") show the value the seeder derived, and are
+  // named in derived_options: so that "options" is what the run used, and can be set again.
+  if (!result.seeding.derived_options.empty()) {
+    json derived = json::array();
+    for (const auto& [name, value] : result.seeding.derived_options) {
+      out["options"][name] = value;
+      derived.push_back(name);
+    }
+    out["derived_options"] = derived;
+  }
   out["refiner"] = labels.refiner;
   if (labels.refiner != "none") out["refine_options"] = labels.refiner_options;
 
