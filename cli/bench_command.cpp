@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
@@ -30,10 +31,10 @@ struct BenchOptions {
   std::size_t evaluations = 0;
   std::uint64_t seed = 1;
   std::vector<std::string> settings;
-  std::string out, html;
+  std::string html;
   std::string refine = "none";
   std::size_t threads = 0;
-  std::vector<std::string> plugins;
+  CommonOptions common;  // --out DIR: a folder
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -73,19 +74,24 @@ void apply_settings(const std::vector<std::string>& settings,
 }
 
 int run(const BenchOptions& o) {
+  const std::string& out = o.common.out;
+  const std::vector<std::string>& plugins = o.common.plugins;
+  if (out == "-") {
+    throw InputError("--out", "names bench's folder of files; for the JSON on stdout use --json");
+  }
   if (o.runs < 1 || o.runs > 10000) throw InputError("--runs", "must be between 1 and 10000");
   in_cli_words([&] {
     validate_iterations(o.iterations);
     validate_threads(o.threads);
   });
   BenchConfig config;
-  config.objective = [&o](std::shared_ptr<const Scenario> s) {
-    return objective_with_plugins(std::move(s), o.plugins);
+  config.objective = [&plugins](std::shared_ptr<const Scenario> s) {
+    return objective_with_plugins(std::move(s), plugins);
   };
   // By default sprout's own seeders; pagmo's and plugins' are named (pagmo:cmaes, ...).
   config.seeders = o.seeders.empty() ? builtin_seeder_registry().names() : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
-  const SeederRegistry registry = seeder_registry(o.plugins, config.seeders);
+  const SeederRegistry registry = seeder_registry(plugins, config.seeders);
   std::vector<OptionValues> options;
   for (const auto& name : config.seeders) options.push_back(registry.default_options(name));
   apply_settings(o.settings, config.seeders, options);
@@ -113,10 +119,10 @@ int run(const BenchOptions& o) {
         "--html", "shows one scenario; this bench has " + std::to_string(config.scenarios.size()));
   }
   if (!o.html.empty()) check_output_paths({{"--html", o.html, ""}});
-  if (!o.out.empty()) {
+  if (!out.empty()) {
     std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec) throw InputError("--out", "cannot create folder '" + o.out + "': " + ec.message());
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("--out", "cannot create folder '" + out + "': " + ec.message());
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -125,8 +131,8 @@ int run(const BenchOptions& o) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (elapsed >= 2.0) {
-      std::cerr << "bench: " << scenario << " / " << seeder << " run " << r + 1 << " of " << n
-                << " (" << static_cast<int>(elapsed) << " s)\n";
+      summary_stream(o.common) << "bench: " << scenario << " / " << seeder << " run " << r + 1
+                               << " of " << n << " (" << static_cast<int>(elapsed) << " s)\n";
     }
   };
   const BenchResult result = run_bench(config, registry, options, progress);
@@ -137,12 +143,14 @@ int run(const BenchOptions& o) {
     write_files_atomically(
         {scene_output(o.html, *config.objective(scenario), bench_scene(result, *scenario))});
   }
-  std::cout << table;
-  if (!o.out.empty()) {
-    const std::filesystem::path dir(o.out);
+  // stdout: the table, or with --json the bench.json that --out writes.
+  const std::string json_text = bench_json(result).dump(1) + "\n";
+  std::cout << (o.common.json ? json_text : table);
+  if (!out.empty()) {
+    const std::filesystem::path dir(out);
     write_file_atomically((dir / "summary.md").string(), table);
     write_file_atomically((dir / "runs.csv").string(), bench_csv(result));
-    write_file_atomically((dir / "bench.json").string(), bench_json(result).dump(1) + "\n");
+    write_file_atomically((dir / "bench.json").string(), json_text);
     for (const auto& s : config.scenarios) {
       const std::string part = file_part(s->name);
       write_file_atomically((dir / ("convergence-" + part + ".svg")).string(),
@@ -150,7 +158,8 @@ int run(const BenchOptions& o) {
       write_file_atomically((dir / ("paths-" + part + ".svg")).string(),
                             bench_top_view_svg(result, *s));
     }
-    std::cerr << "bench: wrote summary.md, runs.csv, bench.json and figures to " << o.out << "\n";
+    summary_stream(o.common) << "bench: wrote summary.md, runs.csv, bench.json and figures to "
+                             << out << "\n";
   }
   return 0;
 }
@@ -182,10 +191,11 @@ Command add_bench_command(CLI::App& app) {
                    "Threads of each run's seeding and, with --refine, candidates refined at once "
                    "(0: one per core); the result is the same")
       ->capture_default_str();
-  command->add_option("--out", o->out, "Folder for summary.md, runs.csv, bench.json, SVG figures");
   command->add_option("--html", o->html,
                       "Write a 3-D view of each seeder's best path: one self-contained web page");
-  add_plugin_option(*command, o->plugins);
+  add_common_options(*command, o->common,
+                     {"Folder for summary.md, runs.csv, bench.json, SVG figures",
+                      "Print bench.json on stdout instead of the table"});
   return {command, [o] { return run(*o); }};
 }
 

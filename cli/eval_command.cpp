@@ -1,9 +1,11 @@
 // `sprout eval SCENARIO --path FILE`: the exact cost and safety report of a given path, and the
 // same files `plan` writes for it (CSV, figure, mission files).
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "output.hpp"
 #include "path_exports.hpp"
 #include "scenario_argument.hpp"
@@ -24,17 +26,34 @@ struct EvalOptions {
   std::string path_file;
   bool straight = false;
   bool agl = false;  // --path's z values are heights above the terrain
-  std::string out, svg, html;
+  std::string svg, html;
   ScenarioOverrides overrides;
   PathExportOptions exports;
+  CommonOptions common;
 };
 
-int run_eval(const EvalOptions& o) {
+// "eval on 'paper' (100 waypoints): feasible, Z = 1070.08 (length ...)" or why it is not.
+std::string eval_summary_line(const std::string& scenario, const std::string& waypoints,
+                              const Evaluation& e) {
+  std::string line = "eval on '" + scenario + "' (" + waypoints + "): ";
+  if (e.feasible) {
+    char z[64];
+    std::snprintf(z, sizeof z, "%.2f", e.total);
+    line += "feasible, Z = " + std::string(z) + " (" + weighted_terms_text(e) + ")";
+  } else {
+    line += "not feasible: " + first_infeasibility(e) + " (" + weighted_terms_text(e) + ")";
+  }
+  return line + "\n";
+}
+
+int run_eval(const EvalOptions& given) {
+  EvalOptions o = given;
+  o.overrides.plugins = o.common.plugins;
   if (o.path_file.empty() == !o.straight) {
     throw InputError("--path", "give exactly one of --path FILE or --straight");
   }
   const auto scenario = load_scenario(o.scenario, o.overrides);
-  check_outputs(o.exports, *scenario, o.out, o.svg, o.html);
+  check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
   if (o.agl && o.straight) throw InputError("--agl", "applies to --path, not to --straight");
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
@@ -70,12 +89,12 @@ int run_eval(const EvalOptions& o) {
     files.push_back(scene_output(o.html, *objective, scene));
   }
   const std::string text = report.dump(2) + "\n";
-  if (!o.out.empty() && o.out != "-") {
-    files.push_back({"--out", o.out, text});
-  } else {
-    std::cout << text;
-  }
+  if (o.common.out_is_file()) files.push_back({"--out", o.common.out, text});
   write_files_atomically(files);
+  if (o.common.json_on_stdout()) std::cout << text;
+  summary_stream(o.common) << eval_summary_line(
+      scenario->name, std::to_string(path.size()) + " waypoints", evaluation);
+  if (mission) summary_stream(o.common) << mission_summary_line(*mission);
   return 0;  // the evaluation ran, feasible or not
 }
 
@@ -93,11 +112,13 @@ Command add_eval_command(CLI::App& app) {
   command->add_flag("--straight", options->straight,
                     "Evaluate the straight start-target line (evaluation.samples waypoints)");
   add_scenario_overrides(*command, options->overrides);
-  command->add_option("--out", options->out, "Write the JSON report to this file (default stdout)");
   command->add_option("--svg", options->svg, "Write a figure of the path (SVG)");
   command->add_option("--html", options->html,
                       "Write a 3-D view of the path: one self-contained web page (three.js)");
   add_path_export_options(*command, options->exports);
+  add_common_options(*command, options->common,
+                     {"Write the JSON report to this file (default, or -: stdout)",
+                      "Print the JSON report on stdout (also with --out FILE)"});
   return {command, [options] { return run_eval(*options); }};
 }
 

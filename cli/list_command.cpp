@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
 #include "sprout/io/scenario_io.hpp"
@@ -121,32 +122,41 @@ void print_cost_terms(const nlohmann::json& terms) {
 }  // namespace
 
 Command add_list_command(CLI::App& app) {
-  auto json = std::make_shared<bool>(false);
-  auto plugins = std::make_shared<std::vector<std::string>>();
+  auto common = std::make_shared<CommonOptions>();
   auto scenario = std::make_shared<std::string>("paper");
   auto* command = app.add_subcommand(
       "list", "List seeders and refiners with their options, and the cost terms");
-  command->add_flag("--json", *json, "Print as JSON");
-  add_plugin_option(*command, *plugins);
+  add_common_options(*command, *common,
+                     {"Write the list as JSON to this file (-: stdout)",
+                      "Print the list as JSON on stdout (also with --out FILE)"});
   command
       ->add_option("--scenario", *scenario,
                    "Show the cost terms' weights in force in this scenario (file or built-in)")
       ->capture_default_str();
-  return {command, [json, plugins, scenario] {
-            const SeederRegistry seeders = all_seeders(*plugins);
+  return {command, [common, scenario] {
+            const CommonOptions& o = *common;
+            if (o.out_is_file()) check_output_paths({{"--out", o.out, ""}});
+            const SeederRegistry seeders = all_seeders(o.plugins);
             const RefinerRegistry refiners = builtin_refiner_registry();
-            if (*json) {
-              emit_json({{"seeders", registry_json(seeders)},
-                         {"refiners", registry_json(refiners)},
-                         {"cost_terms", cost_terms_json(*scenario, *plugins)},
-                         {"plugins", plugins_json(*plugins)}},
-                        "");
+            if (o.json || !o.out.empty()) {
+              const nlohmann::json list = {{"seeders", registry_json(seeders)},
+                                           {"refiners", registry_json(refiners)},
+                                           {"cost_terms", cost_terms_json(*scenario, o.plugins)},
+                                           {"plugins", plugins_json(o.plugins)}};
+              if (o.out_is_file()) {
+                write_file_atomically(o.out, list.dump(2) + "\n");
+                summary_stream(o) << "list: wrote " << list["seeders"].size() << " seeders, "
+                                  << list["refiners"].size() << " refiners and "
+                                  << list["cost_terms"].size() << " cost terms to " << o.out
+                                  << "\n";
+              }
+              if (o.json || o.out == "-") emit_json(list, "");
             } else {
               print_registry(seeders, "seeders (sprout plan --seeder NAME --set option=value):");
               print_registry(refiners,
                              "refiners (sprout plan --refine NAME --set refine.option=value; "
                              "none to skip):");
-              print_cost_terms(cost_terms_json(*scenario, *plugins));
+              print_cost_terms(cost_terms_json(*scenario, o.plugins));
             }
             return 0;
           }};

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
@@ -33,23 +34,34 @@ struct ParetoOptions {
   int degree = 3;
   std::string weights;
   bool uniform_init = false;
-  std::string out;
+  CommonOptions common;  // --out DIR: a folder, required
 };
 
 #ifdef SPROUT_HAVE_PAGMO
 
 void check_options(const ParetoOptions& o) {
-  if (o.out.empty()) throw InputError("--out", "a folder for the front's files is required");
+  const std::string& out = o.common.out;
+  if (out.empty()) throw InputError("--out", "a folder for the front's files is required");
+  if (out == "-") {
+    throw InputError("--out",
+                     "names the front's folder of files; for front.json on stdout use --json");
+  }
+  // The front is of the four built-in terms: a plugin's term would be a fifth objective.
+  if (!o.common.plugins.empty()) {
+    throw InputError("--plugin",
+                     "pareto's front is of length, altitude, threat and maneuver; plugins' cost "
+                     "terms and seeders are not used by it");
+  }
   in_cli_words([&] { validate_spline(o.control_points, o.degree); });
   // The folder is made only once the front exists; refuse now what could not be written then.
   namespace fs = std::filesystem;
-  fs::path dir = fs::absolute(o.out);
+  fs::path dir = fs::absolute(out);
   if (fs::exists(dir) && !fs::is_directory(dir)) {
-    throw InputError("--out", "'" + o.out + "' exists and is not a folder");
+    throw InputError("--out", "'" + out + "' exists and is not a folder");
   }
   while (!fs::exists(dir)) dir = dir.parent_path();
   if (!fs::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0) {
-    throw InputError("--out", "cannot create or write in '" + o.out + "'");
+    throw InputError("--out", "cannot create or write in '" + out + "'");
   }
 }
 
@@ -86,6 +98,7 @@ std::vector<double> parse_weights(const std::string& text, const std::vector<dou
 
 int run_pareto(const ParetoOptions& o) {
   check_options(o);
+  const std::string& out = o.common.out;
   const pagmo_adapter::PagmoOperations& pagmo = pagmo_operations();
   pagmo_adapter::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
                                        o.uniform_init};
@@ -117,11 +130,12 @@ int run_pareto(const ParetoOptions& o) {
     files.emplace_back("front-top-view.svg", pagmo.pareto_top_view_svg(result, weights, *scenario));
   }
   std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec) throw InputError("--out", "cannot create folder '" + o.out + "': " + ec.message());
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw InputError("--out", "cannot create folder '" + out + "': " + ec.message());
   for (const auto& [name, text] : files) {
-    write_file_atomically((std::filesystem::path(o.out) / name).string(), text);
+    write_file_atomically((std::filesystem::path(out) / name).string(), text);
   }
+  if (o.common.json) std::cout << files.front().second;  // front.json
 
   char line[512];
   if (result.front.empty()) {
@@ -130,7 +144,7 @@ int run_pareto(const ParetoOptions& o) {
                   "%zu evaluations, %.2f s; wrote front.json and the CSVs to %s\n",
                   o.algorithm.c_str(), scenario->name.c_str(),
                   static_cast<unsigned long long>(o.seed), result.population, result.evaluations,
-                  result.seconds, o.out.c_str());
+                  result.seconds, out.c_str());
   } else {
     const auto& best = result.front[pagmo.weighted_optimum(result, weights)];
     double weighted = 0;
@@ -147,9 +161,9 @@ int run_pareto(const ParetoOptions& o) {
         o.algorithm.c_str(), scenario->name.c_str(), static_cast<unsigned long long>(o.seed),
         result.front.size(), result.feasible_in_population, result.population, b.str().c_str(),
         weighted, best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
-        best.evaluation.total, result.evaluations, result.seconds, files.size(), o.out.c_str());
+        best.evaluation.total, result.evaluations, result.seconds, files.size(), out.c_str());
   }
-  std::cerr << line;
+  summary_stream(o.common) << line;
   return result.front.empty() ? 1 : 0;
 }
 
@@ -188,9 +202,10 @@ Command add_pareto_command(CLI::App& app) {
                       "b1,b2,b3,b4 that mark the weighted-sum optimum (default: the scenario's)");
   command->add_flag("--uniform-init", o->uniform_init,
                     "Start from pagmo's uniform draw instead of sprout's smooth detours");
-  command->add_option("--out", o->out,
-                      "Folder for front.json, front.csv, front-paths.csv, pareto.svg and "
-                      "front-top-view.svg (required)");
+  add_common_options(*command, o->common,
+                     {"Folder for front.json, front.csv, front-paths.csv, pareto.svg and "
+                      "front-top-view.svg (required)",
+                      "Print front.json on stdout too"});
   return {command, [o] { return run_pareto(*o); }};
 }
 

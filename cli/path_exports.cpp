@@ -55,11 +55,11 @@ void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
   if (o.wants_mission()) make_geo_frame(scenario.geo);  // throws "geo: is required ..."
 }
 
-void check_outputs(const PathExportOptions& o, const Scenario& scenario, const std::string& out,
-                   const std::string& svg, const std::string& html) {
+void check_outputs(const PathExportOptions& o, const Scenario& scenario,
+                   const CommonOptions& common, const std::string& svg, const std::string& html) {
   check_path_exports(o, scenario);
   std::vector<OutputFile> outputs = o.requested();
-  if (!out.empty() && out != "-") outputs.push_back({"--out", out, ""});
+  if (common.out_is_file()) outputs.push_back({"--out", common.out, ""});
   if (!svg.empty()) outputs.push_back({"--svg", svg, ""});
   if (!html.empty()) outputs.push_back({"--html", html, ""});
   check_output_paths(outputs);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common_options.hpp"
 #include "output.hpp"
 #include "sprout/mission/mission_summary.hpp"
 #include "sprout/scenario/scenario.hpp"
@@ -32,7 +33,8 @@ void check_path_exports(const PathExportOptions& options, const Scenario& scenar
 // check_path_exports, then check_output_paths over these files and the command's --out, --svg
 // and --html (any may be empty; --out "-" is stdout).
 void check_outputs(const PathExportOptions& options, const Scenario& scenario,
-                   const std::string& out, const std::string& svg, const std::string& html = "");
+                   const CommonOptions& common, const std::string& svg,
+                   const std::string& html = "");
 
 // The files for `path`. `summary` receives the mission's summary (waypoints before and after
 // thinning, the exact check of the thinned legs) when a mission file is asked for.

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "path_exports.hpp"
@@ -26,9 +27,9 @@ struct PlanOptions {
   PlanSetup setup;
   std::vector<std::string> settings;  // --set name=value, refine.name=value
   ScenarioOverrides overrides;
-  std::string out, svg, html;
+  std::string svg, html;
   PathExportOptions exports;
-  bool json = false, quiet = false;
+  CommonOptions common;
 };
 
 std::string plan_figure(const Scenario& s, const PlanResult& r, const std::string& method) {
@@ -48,17 +49,19 @@ std::string plan_figure(const Scenario& s, const PlanResult& r, const std::strin
 }
 
 int run_plan(const PlanOptions& o) {
+  ScenarioOverrides overrides = o.overrides;
+  overrides.plugins = o.common.plugins;
   PlanSetup setup = o.setup;
   for (const auto& s : o.settings) setup.add_setting(s);
   in_cli_words([&] { setup.validate(); });
-  const auto scenario = load_scenario(o.scenario, o.overrides);
+  const auto scenario = load_scenario(o.scenario, overrides);
   load_scenario_plugins(*scenario);  // their seeders too
-  const SeederRegistry registry = seeder_registry(o.overrides.plugins, {setup.seeder});
+  const SeederRegistry registry = seeder_registry(overrides.plugins, {setup.seeder});
   PlanAssembly plan =
       in_cli_words([&] { return build_plan(setup, registry, builtin_refiner_registry()); });
-  check_outputs(o.exports, *scenario, o.out, o.svg, o.html);
+  check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
-  const Problem problem{make_objective(scenario, o.overrides), plan.spline};
+  const Problem problem{make_objective(scenario, overrides), plan.spline};
   const PlanResult result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request);
 
   const PlanLabels labels = plan_labels(setup, plan, scenario->name);
@@ -68,8 +71,8 @@ int run_plan(const PlanOptions& o) {
   if (result.found()) {
     files = path_export_files(o.exports, *scenario, result.candidates.front().path, &mission);
     if (mission) report["mission"] = mission_summary_json(*mission);
-  } else if (!o.exports.requested().empty() && !o.quiet) {
-    std::cerr << "no feasible path: the CSV and mission files were not written\n";
+  } else if (!o.exports.requested().empty()) {
+    summary_stream(o.common) << "no feasible path: the CSV and mission files were not written\n";
   }
   if (!o.svg.empty()) {
     files.push_back({"--svg", o.svg, plan_figure(*scenario, result, plan_method(labels))});
@@ -80,14 +83,12 @@ int run_plan(const PlanOptions& o) {
     files.push_back(scene_output(o.html, *problem.objective, plan_scene(result, title, method)));
   }
   const std::string json_text = report.dump(2) + "\n";
-  if (!o.out.empty() && o.out != "-") files.push_back({"--out", o.out, json_text});
+  if (o.common.out_is_file()) files.push_back({"--out", o.common.out, json_text});
   write_files_atomically(files);
   // stdout holds the result JSON and nothing else: with --json, or when no --out names a file.
-  if (o.json || o.out.empty() || o.out == "-") std::cout << json_text;
-  if (!o.quiet) {
-    std::cerr << plan_summary_text(result, labels);
-    if (mission) std::cerr << mission_summary_line(*mission);
-  }
+  if (o.common.json_on_stdout()) std::cout << json_text;
+  summary_stream(o.common) << plan_summary_text(result, labels);
+  if (mission) summary_stream(o.common) << mission_summary_line(*mission);
   return result.found() ? 0 : 1;
 }
 
@@ -139,13 +140,13 @@ Command add_plan_command(CLI::App& app) {
                    "result is the same")
       ->capture_default_str();
   add_scenario_overrides(*command, o->overrides);
-  command->add_option("--out", o->out, "Write the result JSON to this file (default stdout)");
   command->add_option("--svg", o->svg, "Write a figure of the plan (SVG)");
   command->add_option("--html", o->html,
                       "Write a 3-D view of the plan: one self-contained web page (three.js)");
   add_path_export_options(*command, o->exports);
-  command->add_flag("--json", o->json, "Print the result JSON on stdout (also with --out)");
-  command->add_flag("--quiet,-q", o->quiet, "No summary on stderr (errors are still printed)");
+  add_common_options(*command, o->common,
+                     {"Write the result JSON to this file (default, or -: stdout)",
+                      "Print the result JSON on stdout (also with --out FILE)"});
   return {command, [o] { return run_plan(*o); }};
 }
 

@@ -34,7 +34,6 @@ void add_scenario_overrides(CLI::App& command, ScenarioOverrides& o) {
   command.add_option("--weight", o.weight,
                      "name=value: the weight of one cost term, e.g. threat=2 (repeatable)");
   command.add_option("--samples", o.samples, "Waypoints N of a path (default: the scenario's)");
-  add_plugin_option(command, o.plugins);
 }
 
 std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,

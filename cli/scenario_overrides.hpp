@@ -17,7 +17,7 @@ struct ScenarioOverrides {
   std::vector<std::string> weight;   // name=value, repeatable
   std::string weights;               // b1,b2,b3,b4
   std::size_t samples = 0;           // 0: the scenario's
-  std::vector<std::string> plugins;  // --plugin FILE, repeatable (plugin_options.hpp)
+  std::vector<std::string> plugins;  // the common --plugin FILE (common_options.hpp)
 };
 
 void add_scenario_overrides(CLI::App& command, ScenarioOverrides& overrides);

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
 #include "scenario_argument.hpp"
@@ -14,8 +15,7 @@ namespace {
 
 struct ValidateOptions {
   std::string scenario = "paper";
-  bool json = false;
-  std::vector<std::string> plugins;  // --plugin FILE, besides the scenario's own "plugins"
+  CommonOptions common;  // --plugin FILE: besides the scenario's own "plugins"
 };
 
 void print_summary(const Scenario& s) {
@@ -65,6 +65,36 @@ nlohmann::json summary_json(const Scenario& s) {
   return j;
 }
 
+int run_validate(const ValidateOptions& o) {
+  if (o.common.out_is_file()) check_output_paths({{"--out", o.common.out, ""}});
+  const auto s = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
+  // The objective as plan would build it: the plugins load, every weight the scenario names has
+  // its term, and every term fits the scenario's evaluation.samples.
+  const auto objective = objective_with_plugins(s, o.common.plugins);
+  require_defined_waypoints(*objective);
+  nlohmann::json j = summary_json(*s);
+  j["weights"] = weights_to_json(*objective);
+  if (o.common.out_is_file()) {
+    write_file_atomically(o.common.out, j.dump(2) + "\n");
+    summary_stream(o.common) << "scenario '" << s->name << "' is valid; wrote " << o.common.out
+                             << "\n";
+  }
+  // stdout: the JSON with --json or --out -, the text summary when no --out is given.
+  if (o.common.json || o.common.out == "-") {
+    emit_json(j, "");
+  } else if (o.common.out.empty()) {
+    print_summary(*s);
+    std::cout << "  weights ";
+    const char* separator = " ";
+    for (const auto& t : objective->terms()) {
+      std::cout << separator << t.term->name() << " " << std::defaultfloat << t.weight;
+      separator = ", ";
+    }
+    std::cout << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 Command add_validate_command(CLI::App& app) {
@@ -72,30 +102,10 @@ Command add_validate_command(CLI::App& app) {
   auto* command =
       app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
   add_scenario_argument(*command, options->scenario);
-  command->add_flag("--json", options->json, "Print the summary as JSON");
-  add_plugin_option(*command, options->plugins);
-  return {command, [options] {
-            const auto s = std::make_shared<const Scenario>(resolve_scenario(options->scenario));
-            // The objective as plan would build it: the plugins load, every weight the scenario
-            // names has its term, and every term fits the scenario's evaluation.samples.
-            const auto objective = objective_with_plugins(s, options->plugins);
-            require_defined_waypoints(*objective);
-            if (options->json) {
-              nlohmann::json j = summary_json(*s);
-              j["weights"] = weights_to_json(*objective);
-              emit_json(j, "");
-            } else {
-              print_summary(*s);
-              std::cout << "  weights ";
-              const char* separator = " ";
-              for (const auto& t : objective->terms()) {
-                std::cout << separator << t.term->name() << " " << std::defaultfloat << t.weight;
-                separator = ", ";
-              }
-              std::cout << "\n";
-            }
-            return 0;
-          }};
+  add_common_options(*command, options->common,
+                     {"Write the summary JSON to this file (-: stdout)",
+                      "Print the summary as JSON on stdout (also with --out FILE)"});
+  return {command, [options] { return run_validate(*options); }};
 }
 
 }  // namespace sprout::cli

@@ -197,7 +197,10 @@ TEST_CASE("cli: eval paper --straight reports an infeasible line and its costs")
   const Run r = run_sprout(dir, "eval paper --straight");
   check_clean(r);
   CHECK(r.code == 0);
-  CHECK(r.err.empty());
+  // One summary line on stderr, as plan gives (none with --quiet).
+  CHECK(lines_of(r.err).size() == 1);
+  CHECK(contains(r.err, "eval on 'paper' (100 waypoints): not feasible"));
+  CHECK(run_sprout(dir, "eval paper --straight -q").err.empty());
   CHECK(straight_length() == doctest::Approx(993.73).epsilon(1e-5));
   check_straight_paper_report(parse_json(r.out), 100);  // evaluation.samples
 }
@@ -231,14 +234,15 @@ TEST_CASE("cli: eval paper --path CSV gives the same length") {
   check_straight_paper_report(parse_json(r.out), 50);
 }
 
-TEST_CASE("cli: eval --out writes the file and nothing on stdout") {
+TEST_CASE("cli: eval --out writes the file and nothing on stdout, the summary on stderr") {
   TempDir dir;
   const auto out = dir.file("report.json");
   const Run r = run_sprout(dir, "eval paper --straight --out " + quoted(out.string()));
   check_clean(r);
   CHECK(r.code == 0);
   CHECK(r.out.empty());
-  CHECK(r.err.empty());
+  CHECK(lines_of(r.err).size() == 1);
+  CHECK(contains(r.err, "not feasible"));
   REQUIRE(std::filesystem::exists(out));
   check_straight_paper_report(parse_json(read_text(out)), 100);
   // No temporary sibling left.
