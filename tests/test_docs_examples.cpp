@@ -58,6 +58,9 @@ std::string with_examples(const std::string& command) {
 
 namespace {
 
+// What a README command may print on stdout: a screenful (eval's report is about 1.5 KB).
+constexpr std::uintmax_t kReadmeStdoutLimit = 4096;
+
 // Runs every example of the user docs whose use of the shared DEM is `on_dem`; returns how many.
 std::size_t run_doc_examples(bool on_dem) {
   TempDir dir;
@@ -72,13 +75,19 @@ std::size_t run_doc_examples(bool on_dem) {
       CAPTURE(e.command);
       const std::string command = "cd " + quoted(dir.path().string()) + " && " +
                                   quoted(SPROUT_CLI_PATH) + " " + with_examples(e.command) +
-                                  " >/dev/null 2>" + quoted(dir.file("stderr.txt").string()) +
-                                  " </dev/null";
+                                  " >" + quoted(dir.file("stdout.txt").string()) + " 2>" +
+                                  quoted(dir.file("stderr.txt").string()) + " </dev/null";
       const int status = std::system(command.c_str());
       const std::string err = read_text(dir.file("stderr.txt"));
       CAPTURE(err);
       REQUIRE(WIFEXITED(status));
       CHECK(WEXITSTATUS(status) == e.expected);
+      // The README's commands are a new user's first: none floods the terminal (a plan's JSON is
+      // 25 KB; they write it to a file and show the one-line summary). `list` is the exception:
+      // its listing of every seeder's options is what it is asked for.
+      if (std::string(doc) == "README.md" && e.command.rfind("list", 0) != 0) {
+        CHECK(std::filesystem::file_size(dir.file("stdout.txt")) <= kReadmeStdoutLimit);
+      }
       ++ran;
     }
   }
