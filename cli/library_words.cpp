@@ -25,12 +25,17 @@ bool is_time_limit(const std::string& field) {
   return field == "time_limit" || field == "refine_time_limit";
 }
 
-// "seeder_options.swarm" and "refiner_options.swarm" (a plan's) and "options.swarm" (one
-// component's, as bench sets it) are all `--set swarm` (the refiner's written refine.swarm=...).
+// A setting named as the user wrote it: "seeder_options.swarm" (a plan's) and "options.swarm"
+// (one component's, as bench sets it) are `--set swarm`; "refiner_options.xtol_rel" is
+// `--set refine.xtol_rel`, the refiner's being written with "refine.".
 std::string option_setting_field(const std::string& field) {
   if (field == "options") return "--set";
-  for (const std::string member : {"seeder_options.", "refiner_options.", "options."}) {
-    if (field.rfind(member, 0) == 0) return "--set " + field.substr(member.size());
+  const std::pair<const char*, const char*> members[] = {
+      {"seeder_options.", ""}, {"refiner_options.", "refine."}, {"options.", ""}};
+  for (const auto& [member, written] : members) {
+    const std::string prefix = member;
+    if (field.rfind(prefix, 0) == 0)
+      return std::string("--set ") + written + field.substr(prefix.size());
   }
   return "";
 }

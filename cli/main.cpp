@@ -8,6 +8,7 @@
 #include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/version.hpp"
+#include "whole_numbers.hpp"
 
 namespace {
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   // Set after the subcommands exist, so that only the top level keeps stray words: they become
   // the "unknown command" message below instead of CLI11's "A subcommand is required".
   app.allow_extras(true);
+  sprout::cli::check_whole_numbers(app);
 
   try {
     if (const auto code = sprout::cli::answer_help(app, argc, argv)) return *code;
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // A value sprout's own checks refused (whole_numbers.hpp): "OPTION: problem", like any.
+    std::cerr << "sprout: error: " << e.what() << "\n";
+    return kBadInput;
   } catch (const CLI::ParseError& e) {
     std::cerr << "sprout: " << e.what() << "\n(run 'sprout --help' for usage)\n";
     return kBadInput;

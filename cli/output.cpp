@@ -45,6 +45,11 @@ bool is_special_file(const std::string& path) {
   return !ec && fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status);
 }
 
+// "-" names stdout, for every file option alike (--out -, --csv -, ...).
+bool is_stdout(const OutputFile& f) {
+  return f.path == "-";
+}
+
 void write_in_place(const OutputFile& f) {
   std::ofstream out(f.path, std::ios::binary);
   out << f.text;
@@ -56,7 +61,15 @@ void write_in_place(const OutputFile& f) {
 
 void check_output_paths(const std::vector<OutputFile>& files) {
   std::set<fs::path> seen;
+  const OutputFile* on_stdout = nullptr;
   for (const auto& f : files) {
+    if (f.path == "-" && on_stdout) {
+      throw InputError(f.option, "'-' is stdout, which already holds " +
+                                     (on_stdout->option == "--out"
+                                          ? std::string("the result JSON (move it with --out FILE)")
+                                          : "what " + on_stdout->option + " writes"));
+    }
+    if (f.path == "-") on_stdout = &f;
     if (f.path.empty() || f.path == "-") continue;
     const fs::path path = fs::absolute(f.path).lexically_normal();
     if (!seen.insert(path).second) {
@@ -78,7 +91,7 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
   std::vector<fs::path> temps;
   try {
     for (const auto& f : files) {
-      temps.push_back(is_special_file(f.path) ? fs::path() : temporary_for(f));
+      temps.push_back(is_stdout(f) || is_special_file(f.path) ? fs::path() : temporary_for(f));
       if (!temps.back().empty()) write_temporary(f, temps.back());
     }
   } catch (...) {
@@ -88,6 +101,7 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
     throw;
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
+    if (is_stdout(files[i])) continue;  // once every file is in place
     if (temps[i].empty()) {
       write_in_place(files[i]);
       continue;
@@ -100,6 +114,9 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
       }
       throw InputError(files[i].option, "cannot write '" + files[i].path + "': " + ec.message());
     }
+  }
+  for (const auto& f : files) {
+    if (is_stdout(f)) std::cout << f.text;
   }
 }
 

@@ -15,12 +15,14 @@ struct OutputFile {
 };
 
 // Throws InputError naming the option when a file's folder does not exist, or two options name
-// the same file. Commands call this before they start work, so bad paths cost nothing.
+// the same file, or stdout ("-") twice. Commands call this before they start work, so bad paths
+// cost nothing.
 void check_output_paths(const std::vector<OutputFile>& files);
 
 // Writes every file through a temporary sibling, and renames them into place only once all of
-// them are written, so that an error never leaves a partial file or a partial set. Throws
-// InputError naming the option when a file cannot be written.
+// them are written, so that an error never leaves a partial file or a partial set; a file named
+// "-" goes to stdout, after the others. Throws InputError naming the option when a file cannot
+// be written.
 void write_files_atomically(const std::vector<OutputFile>& files);
 
 // One file, the same way.

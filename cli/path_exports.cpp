@@ -33,7 +33,7 @@ std::vector<OutputFile> PathExportOptions::requested() const {
 }
 
 void add_path_export_options(CLI::App& command, PathExportOptions& o) {
-  command.add_option("--csv", o.csv, "Write the waypoints as CSV x,y,z with a header");
+  command.add_option("--csv", o.csv, "Write the waypoints as CSV x,y,z with a header (-: stdout)");
   command.add_option("--plan", o.plan, "Write a QGroundControl mission (.plan); needs \"geo\"");
   command.add_option("--wpl", o.wpl, "Write a QGC WPL 110 mission (text); needs \"geo\"");
   command.add_option("--geojson", o.geojson, "Write a GeoJSON LineString [lon, lat, alt]");
@@ -58,8 +58,11 @@ void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
 void check_outputs(const PathExportOptions& o, const Scenario& scenario,
                    const CommonOptions& common, const std::string& svg, const std::string& html) {
   check_path_exports(o, scenario);
-  std::vector<OutputFile> outputs = o.requested();
+  // The result JSON first: a later "-" (stdout) is refused as taken by it.
+  std::vector<OutputFile> outputs;
+  if (common.json_on_stdout()) outputs.push_back({"--out", "-", ""});
   if (common.out_is_file()) outputs.push_back({"--out", common.out, ""});
+  for (auto& f : o.requested()) outputs.push_back(f);
   if (!svg.empty()) outputs.push_back({"--svg", svg, ""});
   if (!html.empty()) outputs.push_back({"--html", html, ""});
   check_output_paths(outputs);

@@ -129,7 +129,21 @@ TEST_CASE("option table: --set is range-checked by the declared ranges") {
                        InputError);
   CHECK_THROWS_WITH_AS(values.assign("steps=2.5"), doctest::Contains("whole number"), InputError);
   CHECK_THROWS_WITH_AS(values.assign("gain=2"), doctest::Contains("must be in [0, 1]"), InputError);
-  CHECK_THROWS_WITH_AS(values.assign("fast=maybe"), doctest::Contains("true or false"), InputError);
+  CHECK_THROWS_WITH_AS(values.assign("fast=maybe"), doctest::Contains("on or off"), InputError);
+}
+
+TEST_CASE("option table: a boolean takes on/off, true/false, yes/no and 1/0 in any case") {
+  OptionValues values(table().specs());
+  for (const char* yes : {"on", "true", "yes", "1", "ON", "Yes", "TRUE"}) {
+    CAPTURE(yes);
+    values.assign(std::string("fast=") + yes);
+    CHECK(values.flag("fast"));
+  }
+  for (const char* no : {"off", "false", "no", "0", "OFF", "No"}) {
+    CAPTURE(no);
+    values.assign(std::string("fast=") + no);
+    CHECK_FALSE(values.flag("fast"));
+  }
 }
 
 TEST_CASE("option table: a declaration that could never be set is refused when it is made") {

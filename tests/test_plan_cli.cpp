@@ -116,7 +116,7 @@ TEST_CASE("plan cli: bad options exit 2 naming the option, with no output file")
                   {"--control-points"});
   check_bad_input(run_sprout(dir, "plan --refine nlopt:LD_FOO" + out), {"--refine"});
   check_bad_input(run_sprout(dir, "plan --refine none --set refine.margin=1" + out), {"--set"});
-  check_bad_input(run_sprout(dir, "plan --set refine.nonesuch=1" + out), {"--set nonesuch"});
+  check_bad_input(run_sprout(dir, "plan --set refine.nonesuch=1" + out), {"--set refine.nonesuch"});
   check_no_output_file(dir, "r.json");
 }
 

@@ -284,7 +284,7 @@ TEST_CASE("scenario: scenario_to_json round-trips") {
 TEST_CASE("scenario: a valid cylinder threat parses") {
   const Scenario s = parse_text(R"({"threats": [
       {"shape": "cylinder", "center": [500, 400], "radius": 20, "z_min": 0, "z_max": 350},
-      {"shape": "cylinder", "center": [600, 600, 123], "radius": 30},
+      {"shape": "cylinder", "center": [600, 600], "radius": 30},
       {"shape": "cylinder", "center": [100, 120], "radius": 20, "z_max": 200}
     ]})");
   REQUIRE(s.zones.size() == 3);

@@ -100,7 +100,7 @@ TEST_CASE("seeder registry: unknown names and options are clear errors") {
   CHECK_THROWS_WITH_AS(o.assign("stepp=3"), doctest::Contains("did you mean 'step'"), InputError);
   CHECK_THROWS_WITH_AS(o.assign("step=-3"), doctest::Contains("must be in"), InputError);
   CHECK_THROWS_WITH_AS(o.assign("branch_age=2.5"), doctest::Contains("whole number"), InputError);
-  CHECK_THROWS_WITH_AS(o.assign("smoothing=maybe"), doctest::Contains("true or false"), InputError);
+  CHECK_THROWS_WITH_AS(o.assign("smoothing=maybe"), doctest::Contains("on or off"), InputError);
   CHECK_THROWS_AS(o.assign("nonsense"), InputError);
   o.assign("smoothing=off");
   CHECK_FALSE(o.flag("smoothing"));

@@ -1,5 +1,6 @@
 #include "sprout/io/scenario_io.hpp"
 
+#include <cmath>
 #include <optional>
 
 #include "sprout/base/input_error.hpp"
@@ -173,6 +174,13 @@ Threat read_threat(const nlohmann::json& v, const std::string& path) {
   } else {
     auto c = g.optional_point2or3("center");
     if (!c) throw InputError(g.child_path("center"), "is required: [x, y]");
+    // A vertical cylinder has no centre height (z_min and z_max bound it): a third value would
+    // be dropped, so it is refused rather than silently ignored.
+    if (!std::isnan(c->z())) {
+      throw InputError(
+          g.child_path("center"),
+          "a cylinder's center is [x, y]; its heights are z_min and z_max, got 3 values");
+    }
     t.center = Vec3(c->x(), c->y(), 0);
     t.z_min = g.number("z_min", t.z_min);
     t.z_max = g.number("z_max", t.z_max);

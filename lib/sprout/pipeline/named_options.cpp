@@ -1,5 +1,6 @@
 #include "sprout/pipeline/named_options.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -49,12 +50,16 @@ void OptionValues::set(const std::string& name, const std::string& text) {
   const OptionSpec& spec = specs_[i];
   const std::string field = "options." + name;
   if (spec.kind == OptionKind::boolean) {
-    if (text == "true" || text == "on" || text == "1") {
+    // `sprout list` shows on|off; the other usual spellings mean the same, in any case.
+    std::string word = text;
+    for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (word == "on" || word == "true" || word == "yes" || word == "1") {
       values_[i] = 1;
-    } else if (text == "false" || text == "off" || text == "0") {
+    } else if (word == "off" || word == "false" || word == "no" || word == "0") {
       values_[i] = 0;
     } else {
-      throw InputError(field, "expected true or false, got '" + text + "'");
+      throw InputError(field,
+                       "expected on or off (or true/false, yes/no, 1/0), got '" + text + "'");
     }
     return;
   }

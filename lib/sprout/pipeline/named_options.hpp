@@ -23,10 +23,10 @@ class OptionValues {
   OptionValues() = default;
   explicit OptionValues(std::vector<OptionSpec> specs);
 
-  // Sets from text ("0.5", "12", "true"/"false"/"on"/"off"/"1"/"0"). Throws InputError with field
-  // "options.<name>" (the command line says --set <name>) for an unknown name (with the closest
-  // known one), a malformed value, a non-integer for an integer option, or a value outside the
-  // range.
+  // Sets from text ("0.5", "12", on/off, true/false, yes/no, 1/0 in any case). Throws InputError
+  // with field "options.<name>" (the command line says --set <name>) for an unknown name (with the
+  // closest known one), a malformed value, a non-integer for an integer option, or a value outside
+  // the range.
   void set(const std::string& name, const std::string& text);
   // Parses "name=value" and sets it.
   void assign(const std::string& assignment);
