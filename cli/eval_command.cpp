@@ -56,8 +56,10 @@ int run_eval(const EvalOptions& given) {
   check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
   if (o.agl && o.straight) throw InputError("--agl", "applies to --path, not to --straight");
+  std::vector<std::string> notes;  // what the path file held but the path does not use
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
-                              : read_path_file(o.path_file);
+                              : read_path_file(o.path_file, &notes);
+  for (const auto& note : notes) summary_stream(o.common) << "note: " << note << "\n";
   if (o.agl) agl_to_absolute(*scenario, path);
   require_endpoints(*scenario, path);
   require_check_node_budget(*scenario, path);
@@ -105,8 +107,10 @@ Command add_eval_command(CLI::App& app) {
   auto* command =
       app.add_subcommand("eval", "Evaluate a path: exact Z, Z1..Z4, feasibility, safety");
   add_scenario_argument(*command, options->scenario);
-  command->add_option("--path", options->path_file,
-                      "Path file: CSV x,y,z (header optional) or a result JSON with \"path\"");
+  command->add_option(
+      "--path", options->path_file,
+      "Path file: CSV with columns x,y,z (a header names them in any order) or a result "
+      "JSON with \"path\"");
   command->add_flag("--agl", options->agl,
                     "--path's z values are heights above the terrain, not absolute altitudes");
   command->add_flag("--straight", options->straight,

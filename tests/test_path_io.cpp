@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/io/scenario_io.hpp"
-#include "test_support.hpp"
 
 namespace {
 
@@ -103,7 +103,8 @@ TEST_CASE("path_io: CSV with the wrong column count names the line") {
   check_refused(two, "path", {"line 3", "3 columns", "got 2", two.string()});
   check_refused(dir.write("four.csv", "1,2,3\n4,5,6,7\n"), "path", {"line 2", "got 4"});
   check_refused(dir.write("one.csv", "1,2,3\n4 5 6\n"), "path", {"line 2", "got 1"});
-  check_refused(dir.write("semi.csv", "1;2;3\n4;5;6\n"), "path", {"line 1", "3 columns"});
+  // The separator is the first row's: a comma row after semicolon ones is one cell.
+  check_refused(dir.write("semi.csv", "1;2;3\n4,5,6\n"), "path", {"line 2", "3 columns", "got 1"});
 }
 
 TEST_CASE("path_io: CSV cells that are not finite numbers are refused") {
@@ -236,4 +237,81 @@ TEST_CASE("path_io: a path written as CSV reads back") {
   REQUIRE(back.size() == line.size());
   for (std::size_t i = 0; i < line.size(); ++i) CHECK(back[i] == line[i]);
   CHECK_NOTHROW(sprout::require_endpoints(s, back));
+}
+
+TEST_CASE("path_io: a CSV header names x, y and z in any order and case, other columns ignored") {
+  sprout::test::TempDir dir;
+  check_three(sprout::read_path_file(dir.write("zxy.csv", "z,x,y\n3,1,2\n6e2,4.5,-5\n9,7,8\n")));
+  check_three(sprout::read_path_file(dir.write("XYZ.csv", "X,Y,Z\n1,2,3\n4.5,-5,6e2\n7,8,9\n")));
+  check_three(sprout::read_path_file(
+      dir.write("quoted.csv", "\"y\",\"X\",\"z\"\n2,1,3\n-5,4.5,600\n8,7,9\n")));
+  std::vector<std::string> notes;
+  check_three(sprout::read_path_file(
+      dir.write("t.csv", "t,x,y,z,speed\n0,1,2,3,5\n1,4.5,-5,6e2,5\n2,7,8,9,5\n"), &notes));
+  REQUIRE(notes.size() == 1);
+  CHECK(contains(notes[0], "'t' (column 1)"));
+  CHECK(contains(notes[0], "'speed' (column 5)"));
+  CHECK(contains(notes[0], "ignored"));
+  notes.clear();
+  check_three(sprout::read_path_file(dir.write("plain.csv", "1,2,3\n4.5,-5,6e2\n7,8,9\n"), &notes));
+  CHECK(notes.empty());
+}
+
+TEST_CASE("path_io: CSV with a byte-order mark, tabs or semicolons") {
+  sprout::test::TempDir dir;
+  check_three(sprout::read_path_file(dir.write("bom.csv",
+                                               "\xEF\xBB\xBF"
+                                               "x,y,z\n1,2,3\n4.5,-5,6e2\n7,8,9\n")));
+  check_three(sprout::read_path_file(dir.write("bom-bare.csv",
+                                               "\xEF\xBB\xBF"
+                                               "1,2,3\n4.5,-5,6e2\n7,8,9")));
+  check_three(sprout::read_path_file(dir.write("bom.json",
+                                               "\xEF\xBB\xBF"
+                                               "[[1,2,3],[4.5,-5,600],[7,8,9]]")));
+  check_three(
+      sprout::read_path_file(dir.write("tab.tsv", "x\ty\tz\n1\t2\t3\n4.5\t-5\t6e2\n7\t8\t9\n")));
+  check_three(
+      sprout::read_path_file(dir.write("semi.csv", "Z;X;Y\r\n3;1;2\r\n600;4.5;-5\r\n9;7;8\r\n")));
+  check_three(sprout::read_path_file(dir.write("semi-bare.csv", "1;2;3\n4.5;-5;6e2\n7;8;9\n")));
+}
+
+TEST_CASE(
+    "path_io: a CSV header without x, y or z, or with one twice, names the line and columns") {
+  sprout::test::TempDir dir;
+  check_refused(dir.write("noz.csv", "x,y,alt\n1,2,3\n4,5,6\n"), "path",
+                {"line 1", "no 'z' column", "x, y, alt"});
+  check_refused(dir.write("twice.csv", "x,y,z,X\n1,2,3,4\n"), "path",
+                {"line 1", "'x' twice", "columns 1 and 4"});
+  check_refused(dir.write("lat.csv", "lat,lon,alt\n1,2,3\n"), "path", {"no 'x' column"});
+  // A cell at fault is named by its line, column and the header's name for it.
+  const auto bad = dir.write("bad.csv", "t,z,x,y\n0,3,1,2\n1,abc,4,5\n");
+  check_refused(bad, "path", {"line 3", "column 2 (z)", "'abc'", "not a finite number"});
+  check_refused(dir.write("narrow.csv", "t,x,y,z\n0,1,2,3\n1,4,5\n"), "path",
+                {"line 3", "expected 4 columns (t,x,y,z", "got 3"});
+}
+
+TEST_CASE("path_io: eval reads a spreadsheet's CSV and notes the columns it ignores") {
+  sprout::test::TempDir dir;
+  // The straight start-target line of paper, as t;Z;X;Y with a byte-order mark and CRLF.
+  const auto line = sprout::straight_path(sprout::resolve_scenario("paper"), 5);
+  std::string text =
+      "\xEF\xBB\xBF"
+      "t;Z;X;Y\r\n";
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%zu;%.17g;%.17g;%.17g\r\n", i, line[i].z(), line[i].x(),
+                  line[i].y());
+    text += row;
+  }
+  const auto file = dir.write("track.csv", text);
+  const std::string command = sprout::test::quoted(SPROUT_CLI_PATH) + " eval --path " +
+                              sprout::test::quoted(file.string()) + " >" +
+                              sprout::test::quoted(dir.file("out.json").string()) + " 2>" +
+                              sprout::test::quoted(dir.file("err.txt").string());
+  REQUIRE(std::system(command.c_str()) == 0);
+  const auto report = nlohmann::json::parse(sprout::test::read_text(dir.file("out.json")));
+  CHECK(report.at("waypoints") == 5);
+  const std::string err = sprout::test::read_text(dir.file("err.txt"));
+  CHECK(contains(err, "note: "));
+  CHECK(contains(err, "ignored column 't' (column 1)"));
 }

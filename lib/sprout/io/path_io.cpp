@@ -8,6 +8,7 @@
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/text_file.hpp"
+#include "sprout/io/path_csv.hpp"
 #include "sprout/path/check_nodes.hpp"
 
 namespace sprout {
@@ -21,61 +22,6 @@ std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-// A whole cell as one finite number. strtod, not stod: stod throws on a subnormal like 1e-320,
-// which is finite; an overflow comes back as infinity and is refused below.
-bool parse_double(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(out);
-}
-
-// Splits on commas keeping empty cells, the last one too ("1,2,3," has four cells).
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', begin);
-    cells.push_back(trim(line.substr(begin, comma - begin)));
-    if (comma == std::string::npos) return cells;
-    begin = comma + 1;
-  }
-}
-
-Waypoints read_csv(const std::string& text, const std::string& name) {
-  Waypoints path;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    line = trim(line);
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_cells(line);
-    if (path.empty() && cells.size() >= 3 && cells[0] == "x" && cells[1] == "y" &&
-        cells[2] == "z") {
-      continue;  // the header
-    }
-    const std::string where = name + " line " + std::to_string(line_no);
-    if (cells.size() != 3) {
-      throw InputError("path",
-                       where + ": expected 3 columns x,y,z, got " + std::to_string(cells.size()));
-    }
-    Vec3 p;
-    for (int i = 0; i < 3; ++i) {
-      if (!parse_double(cells[static_cast<std::size_t>(i)], p[i])) {
-        throw InputError("path", where + ": '" + cells[static_cast<std::size_t>(i)] +
-                                     "' is not a finite number");
-      }
-    }
-    if (path.size() == kMaxPoints) {
-      throw InputError("path", name + ": more than 1000000 points (the limit of path points)");
-    }
-    path.push_back(p);
-  }
-  return path;
 }
 
 Waypoints read_json(const std::string& text, const std::string& name) {
@@ -117,9 +63,13 @@ Waypoints read_json(const std::string& text, const std::string& name) {
 
 }  // namespace
 
-Waypoints parse_path_text(const std::string& text, const std::string& name) {
-  const std::string first = trim(text).substr(0, 1);
-  Waypoints path = (first == "{" || first == "[") ? read_json(text, name) : read_csv(text, name);
+Waypoints parse_path_text(const std::string& text, const std::string& name,
+                          std::vector<std::string>* notes) {
+  // A UTF-8 byte-order mark, as some editors and spreadsheets write, is not part of the text.
+  const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+  const std::string first = trim(body).substr(0, 1);
+  Waypoints path =
+      (first == "{" || first == "[") ? read_json(body, name) : parse_path_csv(body, name, notes);
   if (path.size() < 2) {
     throw InputError("path",
                      name + ": a path needs at least 2 points, got " + std::to_string(path.size()));
@@ -127,9 +77,9 @@ Waypoints parse_path_text(const std::string& text, const std::string& name) {
   return path;
 }
 
-Waypoints read_path_file(const std::filesystem::path& file) {
+Waypoints read_path_file(const std::filesystem::path& file, std::vector<std::string>* notes) {
   const std::string text = read_text_file(file, kMaxPathBytes, "path", "the limit of path files");
-  return parse_path_text(text, file.string());
+  return parse_path_text(text, file.string(), notes);
 }
 
 void agl_to_absolute(const Scenario& s, Waypoints& path) {

@@ -1,8 +1,9 @@
 #pragma once
-// Reading a path a user hands to `sprout eval`: CSV `x,y,z` (an optional header line) or a result
-// JSON with a "path" array of [x, y, z].
+// Reading a path a user hands to `sprout eval`: CSV (columns x, y, z named by a header in any
+// order, or headerless x,y,z; path_csv.hpp) or a result JSON with a "path" array of [x, y, z].
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sprout/base/types.hpp"
 #include "sprout/scenario/scenario.hpp"
@@ -10,11 +11,14 @@
 namespace sprout {
 
 // Parses the text of a path file (`name` is the file's name for messages): JSON when it starts
-// with '{' or '[', else CSV. Throws InputError("path", ...) naming the line or element:
-// non-numbers, wrong column count, fewer than 2 points, more than 1,000,000.
-Waypoints parse_path_text(const std::string& text, const std::string& name);
+// with '{' or '[', else CSV. Throws InputError("path", ...) naming the line or element (and a
+// CSV's column): non-numbers, wrong column count, fewer than 2 points, more than 1,000,000.
+// `notes` (may be null) receives what was read but not used, such as a CSV's extra columns.
+Waypoints parse_path_text(const std::string& text, const std::string& name,
+                          std::vector<std::string>* notes = nullptr);
 // Reads a path file (at most 100 MB) and parses it with parse_path_text.
-Waypoints read_path_file(const std::filesystem::path& file);
+Waypoints read_path_file(const std::filesystem::path& file,
+                         std::vector<std::string>* notes = nullptr);
 
 // A path whose z values are heights above the terrain (AGL) made absolute, with the terrain lookup
 // of the cost model (Scenario::ground): z += ground(x, y). Without terrain, z stays.
