@@ -15,6 +15,7 @@
 #include "sprout/figures/plan_figure.hpp"
 #include "sprout/io/evaluation_json.hpp"
 #include "sprout/io/path_io.hpp"
+#include "sprout/path/bspline.hpp"
 #include "sprout/path/route.hpp"
 #include "sprout/report/plan_report.hpp"
 
@@ -25,7 +26,8 @@ struct EvalOptions {
   std::string scenario = "paper";
   std::string path_file;
   bool straight = false;
-  bool agl = false;  // --path's z values are heights above the terrain
+  bool agl = false;       // --path's z values are heights above the terrain
+  bool resample = false;  // --path resampled by arc length to --samples (or the scenario's) N
   std::string svg, html;
   ScenarioOverrides overrides;
   PathExportOptions exports;
@@ -56,18 +58,31 @@ int run_eval(const EvalOptions& given) {
   check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
   if (o.agl && o.straight) throw InputError("--agl", "applies to --path, not to --straight");
+  if (o.resample && o.straight) {
+    throw InputError("--resample", "applies to --path; --straight has --samples points already");
+  }
+  // Z4 sums over waypoints, so a path's score depends on how many it has: N is the file's own
+  // unless the user asks for the path resampled.
+  if (o.overrides.samples != 0 && !o.straight && !o.resample) {
+    throw InputError("--samples",
+                     "a --path is scored at its own points; add --resample to resample it by arc "
+                     "length to N points");
+  }
   std::vector<std::string> notes;  // what the path file held but the path does not use
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file, &notes);
   for (const auto& note : notes) summary_stream(o.common) << "note: " << note << "\n";
   if (o.agl) agl_to_absolute(*scenario, path);
   require_endpoints(*scenario, path);
+  const std::size_t points_in_file = path.size();
+  if (o.resample) path = resample_by_arc_length(path, scenario->evaluation.samples);
   require_check_node_budget(*scenario, path);
   const auto objective = make_objective(scenario, o.overrides);
   const Evaluation evaluation = objective->evaluate(path);
   nlohmann::json report = evaluation_to_json(evaluation);
   report["scenario"] = scenario->name;
   report["waypoints"] = path.size();
+  if (o.resample) report["resampled_from"] = points_in_file;
   report["route"] = route_of(*scenario, path);
   report["weights"] = weights_to_json(*objective);
   if (o.exports.wants_mission() && !evaluation.feasible) {
@@ -95,7 +110,10 @@ int run_eval(const EvalOptions& given) {
   write_files_atomically(files);
   if (o.common.json_on_stdout()) std::cout << text;
   summary_stream(o.common) << eval_summary_line(
-      scenario->name, std::to_string(path.size()) + " waypoints", evaluation);
+      scenario->name,
+      std::to_string(path.size()) + " waypoints" +
+          (o.resample ? ", resampled from " + std::to_string(points_in_file) : ""),
+      evaluation);
   if (mission) summary_stream(o.common) << mission_summary_line(*mission);
   return 0;  // the evaluation ran, feasible or not
 }
@@ -113,6 +131,9 @@ Command add_eval_command(CLI::App& app) {
       "JSON with \"path\"");
   command->add_flag("--agl", options->agl,
                     "--path's z values are heights above the terrain, not absolute altitudes");
+  command->add_flag("--resample", options->resample,
+                    "Resample --path by arc length to --samples (default: the scenario's) "
+                    "waypoints before scoring it");
   command->add_flag("--straight", options->straight,
                     "Evaluate the straight start-target line (evaluation.samples waypoints)");
   add_scenario_overrides(*command, options->overrides);
