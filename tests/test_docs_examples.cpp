@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
@@ -74,8 +75,8 @@ std::size_t run_doc_examples(bool on_dem) {
       CAPTURE(doc);
       CAPTURE(e.command);
       const std::string command = "cd " + quoted(dir.path().string()) + " && " +
-                                  quoted(SPROUT_CLI_PATH) + " " + with_examples(e.command) +
-                                  " >" + quoted(dir.file("stdout.txt").string()) + " 2>" +
+                                  quoted(SPROUT_CLI_PATH) + " " + with_examples(e.command) + " >" +
+                                  quoted(dir.file("stdout.txt").string()) + " 2>" +
                                   quoted(dir.file("stderr.txt").string()) + " </dev/null";
       const int status = std::system(command.c_str());
       const std::string err = read_text(dir.file("stderr.txt"));
@@ -104,4 +105,110 @@ TEST_CASE("docs: every sprout command in the user docs runs as written") {
 TEST_CASE("docs: every sprout command on the shared DEM runs as written") {
   SPROUT_SKIP_WITHOUT_SHARED_DEM(dem);
   CHECK(run_doc_examples(true) >= 1);
+}
+
+namespace {
+
+// docs/cli.md cut at its "## " headings: the command a section documents ("sprout plan ..."),
+// or "common" for the Common options, with the section's text.
+struct CliSection {
+  std::string command;
+  std::string text;
+  std::vector<std::string> table_options;  // every --option (and -q) in the tables' first cells
+};
+
+const std::regex& option_token() {
+  static const std::regex token("(^|[^A-Za-z0-9-])(--[a-z][a-z-]*[a-z]|-q)(?![A-Za-z-])");
+  return token;
+}
+
+std::vector<std::string> options_in(const std::string& text) {
+  std::vector<std::string> found;
+  for (std::sregex_iterator it(text.begin(), text.end(), option_token()), end; it != end; ++it) {
+    found.push_back((*it)[2]);
+  }
+  return found;
+}
+
+bool names_option(const std::string& text, const std::string& option) {
+  const auto found = options_in(text);
+  return std::find(found.begin(), found.end(), option) != found.end();
+}
+
+std::vector<CliSection> cli_sections() {
+  std::vector<CliSection> sections;
+  const std::regex command_heading("^## `sprout ([a-z]+)");
+  const std::string cli = read_text(std::filesystem::path(SPROUT_SOURCE_DIR) / "docs" / "cli.md");
+  for (const auto& line : lines_of(cli)) {
+    if (line.rfind("## ", 0) == 0) {
+      std::smatch m;
+      sections.push_back({});
+      if (std::regex_search(line, m, command_heading)) sections.back().command = m[1];
+      if (line == "## Common options") sections.back().command = "common";
+    }
+    if (sections.empty()) continue;
+    sections.back().text += line + "\n";
+    if (line.rfind("| `", 0) == 0) {
+      const std::string first_cell = line.substr(0, line.find(" |", 2));
+      for (const auto& o : options_in(first_cell)) sections.back().table_options.push_back(o);
+    }
+  }
+  return sections;
+}
+
+// The options `sprout COMMAND --help` lists: the first words of its option lines.
+std::vector<std::string> help_options(const TempDir& dir, const std::string& command) {
+  const std::string file = dir.file("help.txt").string();
+  const std::string run = quoted(SPROUT_CLI_PATH) + " " + command + " --help >" + quoted(file);
+  REQUIRE(std::system(run.c_str()) == 0);
+  std::vector<std::string> options;
+  const std::regex option_line("^\\s+(-[a-z],)?(--[a-z][a-z-]*)");
+  for (const auto& line : lines_of(read_text(file))) {
+    std::smatch m;
+    if (std::regex_search(line, m, option_line)) {
+      if (m[1].matched) options.push_back(std::string(m[1]).substr(0, 2));
+      options.push_back(m[2]);
+    }
+  }
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("docs: every option in docs/cli.md's tables is one the command's --help lists") {
+  TempDir dir;
+  const auto sections = cli_sections();
+  std::vector<std::string> common;
+  std::vector<std::string> commands;
+  for (const auto& s : sections) {
+    if (s.command == "common") common = s.table_options;
+    if (!s.command.empty() && s.command != "common" && s.command != "help") {
+      commands.push_back(s.command);
+    }
+  }
+  for (const char* expected : {"validate", "eval", "plan", "list", "bench", "pareto"}) {
+    CHECK(std::find(commands.begin(), commands.end(), expected) != commands.end());
+  }
+  REQUIRE(common.size() >= 5);  // --quiet, -q, --json, --out, --plugin
+  std::size_t checked = 0;
+  for (const auto& s : sections) {
+    if (s.command.empty() || s.command == "common" || s.command == "help") continue;
+    CAPTURE(s.command);
+    const auto listed = help_options(dir, s.command);
+    std::vector<std::string> documented = s.table_options;
+    documented.insert(documented.end(), common.begin(), common.end());
+    for (const auto& option : documented) {
+      CAPTURE(option);
+      CHECK(std::find(listed.begin(), listed.end(), option) != listed.end());
+      ++checked;
+    }
+    // And the other way: nothing the command takes is left out of its section.
+    for (const auto& option : listed) {
+      if (option == "--help" || option == "-h") continue;
+      CAPTURE(option);
+      const bool in_common = std::find(common.begin(), common.end(), option) != common.end();
+      CHECK((in_common || names_option(s.text, option)));
+    }
+  }
+  CHECK(checked >= 60);
 }
