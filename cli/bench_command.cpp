@@ -118,6 +118,11 @@ int run(const BenchOptions& o) {
     throw InputError(
         "--html", "shows one scenario; this bench has " + std::to_string(config.scenarios.size()));
   }
+  if (o.html == "-") {
+    throw InputError("--html",
+                     "'-' is stdout, which already holds bench's table (or, with "
+                     "--json, bench.json); give the page a file");
+  }
   if (!o.html.empty()) check_output_paths({{"--html", o.html, ""}});
   if (!out.empty()) {
     std::error_code ec;

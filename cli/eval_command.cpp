@@ -49,7 +49,7 @@ std::string eval_summary_line(const std::string& scenario, const std::string& wa
 }
 
 int run_eval(const EvalOptions& given) {
-  EvalOptions o = given;
+  EvalOptions o = given;  // a copy, so that the common --plugin joins the scenario overrides
   o.overrides.plugins = o.common.plugins;
   if (o.path_file.empty() == !o.straight) {
     throw InputError("--path", "give exactly one of --path FILE or --straight");
@@ -71,7 +71,6 @@ int run_eval(const EvalOptions& given) {
   std::vector<std::string> notes;  // what the path file held but the path does not use
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
                               : read_path_file(o.path_file, &notes);
-  for (const auto& note : notes) summary_stream(o.common) << "note: " << note << "\n";
   if (o.agl) agl_to_absolute(*scenario, path);
   require_endpoints(*scenario, path);
   const std::size_t points_in_file = path.size();
@@ -109,6 +108,8 @@ int run_eval(const EvalOptions& given) {
   if (o.common.out_is_file()) files.push_back({"--out", o.common.out, text});
   write_files_atomically(files);
   if (o.common.json_on_stdout()) std::cout << text;
+  // Notes only now: a refused path gets its one error line and nothing else.
+  for (const auto& note : notes) summary_stream(o.common) << "note: " << note << "\n";
   summary_stream(o.common) << eval_summary_line(
       scenario->name,
       std::to_string(path.size()) + " waypoints" +

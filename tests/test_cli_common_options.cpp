@@ -77,6 +77,7 @@ TEST_CASE("common options: bench -q --json gives bench.json on stdout and nothin
   CHECK(contains(loud.out, "| pso"));
   CHECK(contains(loud.err, "bench: wrote"));
   check_bad_input(run_sprout(dir, "bench paper --out -"), {"--out", "--json"});
+  check_bad_input(run_sprout(dir, "bench paper --html -"), {"--html", "stdout"});
 }
 
 TEST_CASE("common options: validate and list write their JSON with --out, quietly with -q") {

@@ -315,3 +315,11 @@ TEST_CASE("path_io: eval reads a spreadsheet's CSV and notes the columns it igno
   CHECK(contains(err, "note: "));
   CHECK(contains(err, "ignored column 't' (column 1)"));
 }
+
+TEST_CASE("path_io: a refused CSV with an ignored column gives the error line only") {
+  sprout::test::TempDir dir;
+  const auto file = dir.write("far.csv", "t,x,y,z\n0,1,2,3\n1,4,5,6\n");
+  const auto r =
+      sprout::test::run_sprout(dir, "eval --path " + sprout::test::quoted(file.string()));
+  sprout::test::check_bad_input(r, {"path", "start"});
+}
