@@ -11,9 +11,12 @@ namespace {
 const char* const kCommandsWithCommonOptions[] = {"validate", "eval", "plan",
                                                   "bench",    "list", "pareto"};
 
-// pareto needs pagmo2; a build without it refuses the command, and its cases are skipped.
+// pareto needs pagmo2; a build without it refuses the command, and its cases are skipped. The
+// probe is refused either way (a population of 3), so it costs nothing.
 bool has_pareto(const TempDir& dir) {
-  return !contains(run_sprout(dir, "pareto --out x").err, "built without pagmo2");
+  const Run probe =
+      run_sprout(dir, "pareto --population 3 --out " + quoted(dir.file("probe").string()));
+  return !contains(probe.err, "built without pagmo2");
 }
 
 }  // namespace
