@@ -1,7 +1,8 @@
 #pragma once
-// --plugin FILE (repeatable) for plan, eval, bench and list: shared libraries that add cost terms
-// and seeders (sprout/extension/plugin.hpp). Each command builds its seeder registry and objective
-// through these helpers, so that a plugin's terms and seeders appear wherever the built-in ones do.
+// --plugin FILE (repeatable), one of the common options (common_options.hpp): shared libraries
+// that add cost terms and seeders (sprout/extension/plugin.hpp). Each command builds its seeder
+// registry and objective through these helpers, so that a plugin's terms and seeders appear
+// wherever the built-in ones do.
 #include <CLI/CLI.hpp>
 
 #include <memory>
