@@ -134,11 +134,10 @@ Command add_plan_command(CLI::App& app) {
       ->add_option("--refine-evaluations", o->setup.refine_evaluations,
                    "Evaluations per refined candidate")
       ->capture_default_str();
-  command
-      ->add_option("--shortcut-evaluations", o->setup.shortcut_evaluations,
-                   "Exact evaluations of the control-point shortcut before each candidate's "
-                   "refinement (0: none)")
-      ->capture_default_str();
+  command->add_option_function<std::size_t>(
+      "--shortcut-evaluations", [o](std::size_t e) { o->setup.shortcut_evaluations = e; },
+      "Exact evaluations of the control-point shortcut before each candidate's refinement "
+      "(0: none; default: the refiner's, 200, ipopt 0)");
   command
       ->add_option("--threads", o->setup.threads,
                    "Threads of the seeding and candidates refined at once (0: one per core); the "

@@ -90,9 +90,10 @@ void bind_plan(py::module_& m) {
       [](const py::object& problem, const std::string& seeder, const std::string& refiner,
          std::uint64_t seed, std::size_t iterations, std::size_t evaluations,
          std::size_t candidates, std::size_t control_points, int degree, double time_limit,
-         std::size_t refine_evaluations, double refine_time_limit, std::size_t shortcut_evaluations,
-         const std::optional<py::dict>& options, const std::optional<py::dict>& refine_options,
-         std::size_t threads, const std::string& html) {
+         std::size_t refine_evaluations, double refine_time_limit,
+         std::optional<std::size_t> shortcut_evaluations, const std::optional<py::dict>& options,
+         const std::optional<py::dict>& refine_options, std::size_t threads,
+         const std::string& html) {
         PlanSetup setup;
         setup.seeder = seeder;
         setup.refiner = refiner;
@@ -113,7 +114,7 @@ void bind_plan(py::module_& m) {
       py::arg("seed") = 1, py::arg("iterations") = 200, py::arg("evaluations") = 0,
       py::arg("candidates") = 5, py::arg("control_points") = 12, py::arg("degree") = 3,
       py::arg("time_limit") = 0.0, py::arg("refine_evaluations") = 2000,
-      py::arg("refine_time_limit") = 0.0, py::arg("shortcut_evaluations") = 200,
+      py::arg("refine_time_limit") = 0.0, py::arg("shortcut_evaluations") = py::none(),
       py::arg("options") = py::none(), py::arg("refine_options") = py::none(),
       py::arg("threads") = 0, py::arg("html") = "",
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "

@@ -169,3 +169,22 @@ TEST_CASE("shortcut: in plan_path it runs between seeding and refinement, and on
   CHECK(without.refinement->reports.front().before ==
         without.seeding.candidates.front().evaluation.total);
 }
+
+TEST_CASE("shortcut: unless the request says, the refiner's default decides (ipopt: none)") {
+  const Problem& problem = test::paper_problem();
+  const SeederRegistry seeders = builtin_seeder_registry();
+  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
+  const RefinerRegistry refiners = builtin_refiner_registry();
+  const auto ipopt = refiners.create("ipopt", refiners.default_options("ipopt"));
+  CHECK(ipopt->default_shortcut_evaluations() == 0);
+  PlanRequest request;
+  request.seeding = {3, {20, 0, 0}, 2};
+  request.threads = 1;
+  request.refine_budget = {100, 0, 0};
+  CHECK_FALSE(plan_path(problem, *seeder, ipopt.get(), request).shortcut.has_value());
+  request.shortcut_evaluations = 50;
+  const PlanResult asked = plan_path(problem, *seeder, ipopt.get(), request);
+  REQUIRE(asked.shortcut.has_value());
+  CHECK(asked.shortcut->evaluations >= 1);
+  CHECK(asked.shortcut->evaluations <= 50 * asked.seeding.candidates.size());
+}

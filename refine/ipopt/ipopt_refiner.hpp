@@ -33,6 +33,9 @@ class IpoptRefiner final : public Refiner {
   // threads would mostly wait for one another, and plan_path's share of --time-limit per
   // candidate, larger with more threads, would overrun it: refine() runs them one by one.
   bool thread_safe() const override { return false; }
+  // Measured on `paper`, seeds 1-6: with the shortcut Ipopt's median Z was 1079.7, without it
+  // 1077.1 (docs/refinement.md).
+  std::size_t default_shortcut_evaluations() const override { return 0; }
 
  private:
   IpoptRefinerOptions options_;

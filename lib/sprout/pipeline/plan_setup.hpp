@@ -10,6 +10,7 @@
 // setting. Each front end spells them its own way (the command line: "--iterations", "--set NAME").
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,10 +64,11 @@ struct PlanSetup {
   int degree = 3;
   double time_limit = 0;  // the whole plan, seconds (0: none)
   std::size_t refine_evaluations = 2000;
-  std::size_t shortcut_evaluations = 200;  // per refined candidate, before its solver; 0: none
-  double refine_time_limit = 0;            // per refined candidate, seconds (0: none)
-  std::size_t threads = 0;                 // 0: one per core
-  std::vector<OptionSetting> options;      // applied in this order
+  // Per refined candidate, before its solver; 0: none; unset: the refiner's default (200; ipopt 0).
+  std::optional<std::size_t> shortcut_evaluations;
+  double refine_time_limit = 0;        // per refined candidate, seconds (0: none)
+  std::size_t threads = 0;             // 0: one per core
+  std::vector<OptionSetting> options;  // applied in this order
 
   // A seeder option, and a refiner option.
   void set_seeder_option(std::string name, std::string value);

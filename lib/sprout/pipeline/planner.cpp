@@ -115,14 +115,16 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
     } else {
       const std::size_t n = out.candidates.size();
       const std::size_t threads = refine_threads(*refiner, request.threads, n);
-      if (request.shortcut_evaluations > 0) {
+      const std::size_t shortcut_evaluations =
+          request.shortcut_evaluations.value_or(refiner->default_shortcut_evaluations());
+      if (shortcut_evaluations > 0) {
         // A tenth of the time left at most, shared as the refinement's is.
         const std::size_t rounds = (n + threads - 1) / threads;
         const double each = request.time_limit > 0 ? 0.1 * left / static_cast<double>(rounds) : 0;
         const auto shortcut_started = std::chrono::steady_clock::now();
         try {
-          out.shortcut = shortcut_candidates(problem, out.candidates, request.shortcut_evaluations,
-                                             each, request.threads);
+          out.shortcut = shortcut_candidates(problem, out.candidates, shortcut_evaluations, each,
+                                             request.threads);
           out.candidates = out.shortcut->candidates;
           rank_candidates(out.candidates);
         } catch (const InputError&) {

@@ -16,8 +16,8 @@ struct PlanRequest {
   RefineBudget refine_budget;  // per candidate
   // When refining: exact evaluations per candidate of the control-point shortcut that runs
   // between seeding and refinement (control_shortcut.hpp); 0: none, refinement starts from the
-  // seeds themselves.
-  std::size_t shortcut_evaluations = 200;
+  // seeds themselves; unset: the refiner's default_shortcut_evaluations().
+  std::optional<std::size_t> shortcut_evaluations;
   // The whole plan, seconds (0: none). When refining, the seeder may use at most
   // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
   double time_limit = 0;
@@ -40,7 +40,7 @@ struct PlanResult {
   // reached the target, or it failed), best_infeasible holds the straight start-target line,
   // scored exactly, and straight_line_reported is set.
   SeedResult seeding;
-  std::optional<ShortcutStage> shortcut;  // when the shortcut ran (the refiner's starting points)
+  std::optional<ShortcutStage> shortcut;   // when the shortcut ran (the refiner's starting points)
   std::optional<RefineResult> refinement;  // when a refiner ran
   StageOutcome seed_stage, shortcut_stage, refine_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first

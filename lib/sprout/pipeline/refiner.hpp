@@ -78,6 +78,11 @@ class Refiner {
   // False when two propose() calls must not overlap (e.g. a solver with global state):
   // refine() then runs the candidates one after another whatever `threads` asks.
   virtual bool thread_safe() const { return true; }
+  // Exact evaluations per candidate of the control-point shortcut (control_shortcut.hpp) that the
+  // pipeline runs before this refiner when the request does not say: a solver that does better
+  // from the seeder's own path (an interior-point method, which the straightened spans bring to
+  // the constraints' edge) returns 0.
+  virtual std::size_t default_shortcut_evaluations() const { return 200; }
 
   // Every candidate, on up to `threads` threads at once (0: one per core), ranked by exact Z.
   // The result is the same for every thread count (timings aside): each candidate is refined
