@@ -58,6 +58,16 @@ nlohmann::json sphere_on_the_line() {
       {{{"center", {0, 3, 50}}, {"radius", 5}, {"hard_radius", 5}, {"danger_radius", 8}}});
 }
 
+auto default_mspgpp() {
+  const SeederRegistry seeders = builtin_seeder_registry();
+  return seeders.create("mspgpp", seeders.default_options("mspgpp"));
+}
+
+auto default_refiner(const std::string& name) {
+  const RefinerRegistry refiners = builtin_refiner_registry();
+  return refiners.create(name, refiners.default_options(name));
+}
+
 }  // namespace
 
 TEST_CASE("shortcut: a detour through empty space is straightened to the start-target line") {
@@ -133,10 +143,8 @@ TEST_CASE("shortcut: the candidates' shortcuts do not depend on the thread count
 
 TEST_CASE("shortcut: in plan_path it runs between seeding and refinement, and only when refining") {
   const Problem& problem = test::paper_problem();
-  const SeederRegistry seeders = builtin_seeder_registry();
-  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
-  const RefinerRegistry refiners = builtin_refiner_registry();
-  const auto slsqp = refiners.create("nlopt:LD_SLSQP", refiners.default_options("nlopt:LD_SLSQP"));
+  const auto seeder = default_mspgpp();
+  const auto slsqp = default_refiner("nlopt:LD_SLSQP");
   PlanRequest request;
   request.seeding = {3, {40, 0, 0}, 3};
   request.threads = 1;
@@ -172,10 +180,8 @@ TEST_CASE("shortcut: in plan_path it runs between seeding and refinement, and on
 
 TEST_CASE("shortcut: unless the request says, the refiner's default decides (ipopt: none)") {
   const Problem& problem = test::paper_problem();
-  const SeederRegistry seeders = builtin_seeder_registry();
-  const auto seeder = seeders.create("mspgpp", seeders.default_options("mspgpp"));
-  const RefinerRegistry refiners = builtin_refiner_registry();
-  const auto ipopt = refiners.create("ipopt", refiners.default_options("ipopt"));
+  const auto seeder = default_mspgpp();
+  const auto ipopt = default_refiner("ipopt");
   CHECK(ipopt->default_shortcut_evaluations() == 0);
   PlanRequest request;
   request.seeding = {3, {20, 0, 0}, 2};
