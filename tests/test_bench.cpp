@@ -8,7 +8,9 @@
 #include "cli_runner.hpp"
 #include "scenario_fixtures.hpp"
 #include "sprout/bench/bench_report.hpp"
+#include "sprout/pipeline/planner.hpp"
 #include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/refine/builtin_refiners.hpp"
 #include "svg_render.hpp"
 
 using namespace sprout;
@@ -113,4 +115,38 @@ TEST_CASE("bench cli: --refine adds a refined row for each seeder, never worse")
   CHECK(refined.at("seeder") == "mspgpp + nlopt:LD_SLSQP");
   CHECK(refined.at("median").get<double>() <= seeded.at("median").get<double>());
   CHECK(refined.at("best").get<double>() <= seeded.at("best").get<double>());
+}
+
+TEST_CASE(
+    "bench: a refined run counts the seeding's, the shortcut's and the refiner's evaluations") {
+  const SeederRegistry registry = builtin_seeder_registry();
+  const RefinerRegistry refiners = builtin_refiner_registry();
+  BenchConfig config;
+  config.scenarios = {test::paper()};
+  config.seeders = {"mspgpp"};
+  config.runs = 1;
+  config.budget = Budget{6, 0, 0};
+  config.threads = 1;
+  config.refiner_name = "nlopt:LD_SLSQP";
+  config.refiner = refiners.create(config.refiner_name, refiners.default_options("nlopt:LD_SLSQP"));
+  config.refine_budget = {100, 0, 0};
+  const BenchResult bench =
+      run_bench(config, registry, {registry.default_options("mspgpp")}, nullptr);
+  REQUIRE(bench.runs.size() == 2);  // the seeded run and the refined one
+
+  // The same plan as the bench makes it.
+  const Problem problem{std::make_shared<const Objective>(test::paper()), config.spline};
+  PlanRequest request;
+  request.seeding = SeedRequest{config.first_seed, config.budget, config.candidates, 1};
+  request.refine_budget = config.refine_budget;
+  request.threads = 1;
+  const auto seeder = registry.create("mspgpp", registry.default_options("mspgpp"));
+  const PlanResult plan = plan_path(problem, *seeder, config.refiner.get(), request);
+  REQUIRE(plan.shortcut.has_value());
+  REQUIRE(plan.refinement.has_value());
+  std::size_t expected = plan.seeding.evaluations + plan.shortcut->evaluations;
+  for (const auto& r : plan.refinement->reports) expected += r.evaluations;
+  CHECK(plan.shortcut->evaluations > 0);
+  CHECK(bench.runs[0].evaluations == plan.seeding.evaluations);
+  CHECK(bench.runs[1].evaluations == expected);
 }

@@ -113,6 +113,8 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
             refined.best_path = plan.candidates.front().path;
             refined.route = plan.candidates.front().route;
             for (const auto& rep : plan.refinement->reports) refined.evaluations += rep.evaluations;
+            // The shortcut the refiner started from spends exact evaluations too.
+            if (plan.shortcut) refined.evaluations += plan.shortcut->evaluations;
             // The history is the seeding's; the refined cost is its last word.
             if (!refined.history.empty()) refined.history.back() = refined.best.total;
           }
