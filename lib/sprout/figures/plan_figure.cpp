@@ -48,7 +48,8 @@ std::string plan_figure_svg(const Scenario& scenario, const PlanFigureData& data
   // The panel's title, then its own legend, above the plot.
   w.text(kConvergence.x, kConvergence.y - 52, "convergence of the seeder",
          "font-size=\"13\" font-weight=\"bold\"");
-  std::vector<svg::LegendEntry> z_legend{{S::line, seed_colour, "best Z of the seeder"}};
+  std::vector<svg::LegendEntry> z_legend{
+      {S::line, seed_colour, "Z of the seeder's first-ranked path"}};
   if (std::isfinite(data.final_z)) {
     z_legend.push_back(
         {S::line, path_colour, "Z of the path: " + svg::tick_label(data.final_z), true});

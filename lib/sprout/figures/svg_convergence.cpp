@@ -35,8 +35,11 @@ void draw_convergence(Writer& w, const Box& plot, const std::vector<ConvergenceL
   }
   const Scale sx =
       Scale::linear(1, std::max<double>(2, static_cast<double>(length)), plot.x, plot.right());
-  const AxesSpec axes{"iteration", logarithmic ? "best Z (log scale)" : "best Z", 8,
-                      anything ? 6 : 0, true};
+  // "first-ranked", not "best": PGPP ranks by length, and the Z of its shortest path may rise.
+  const AxesSpec axes{
+      "iteration",
+      logarithmic ? "Z of the first-ranked path (log scale)" : "Z of the first-ranked path", 8,
+      anything ? 6 : 0, true};
 
   draw_grid(w, plot, sx, sy, axes);
   w.open_clipped_group(plot);

@@ -58,7 +58,9 @@ struct SeedResult {
   std::vector<Candidate> candidates;
   // When no feasible path was found: the least infeasible one seen (for the report), if any.
   std::vector<Candidate> best_infeasible;
-  std::vector<double> history;  // best exact Z after each iteration (+inf until one is feasible)
+  // The exact Z of the first-ranked candidate after each iteration (+inf until one is feasible):
+  // the cheapest, or for a seeder that ranks by length (PGPP) the shortest (seed_recorder.hpp).
+  std::vector<double> history;
   std::size_t iterations = 0;
   std::size_t evaluations = 0;  // exact evaluations of the objective
   double seconds = 0;
