@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "common_options.hpp"
+#include "endpoint_options.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
@@ -34,7 +35,8 @@ struct BenchOptions {
   std::string html;
   std::string refine = "none";
   std::size_t threads = 0;
-  CommonOptions common;  // --out DIR: a folder
+  EndpointOptions endpoints;  // --start, --target: of every scenario
+  CommonOptions common;       // --out DIR: a folder
 };
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -97,7 +99,8 @@ int run(const BenchOptions& o) {
   apply_settings(o.settings, config.seeders, options);
   std::set<std::string> names;
   for (const auto& s : o.scenarios.empty() ? std::vector<std::string>{"paper"} : o.scenarios) {
-    config.scenarios.push_back(std::make_shared<const Scenario>(resolve_scenario(s)));
+    config.scenarios.push_back(
+        std::make_shared<const Scenario>(scenario_with_endpoints(s, o.endpoints)));
     if (!names.insert(config.scenarios.back()->name).second) {
       throw InputError("scenario", "two scenarios are named '" + config.scenarios.back()->name +
                                        "'; give each its own \"name\"");
@@ -177,6 +180,7 @@ Command add_bench_command(CLI::App& app) {
       "bench", "Compare seeders over many seeds: the paper's Table 5, CSV, JSON and figures");
   command->add_option("scenarios", o->scenarios,
                       "Scenario files or built-in names (default paper)");
+  add_endpoint_options(*command, o->endpoints);
   command->add_option("--seeders", o->seeders,
                       "Comma-separated seeders (default: sprout's own; pagmo:* by name)");
   command->add_option("--runs", o->runs, "Seeds per seeder and scenario")->capture_default_str();

@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "common_options.hpp"
+#include "endpoint_options.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
@@ -34,6 +35,7 @@ struct ParetoOptions {
   int degree = 3;
   std::string weights;
   bool uniform_init = false;
+  EndpointOptions endpoints;
   CommonOptions common;  // --out DIR: a folder, required
 };
 
@@ -103,7 +105,8 @@ int run_pareto(const ParetoOptions& o) {
   pagmo_adapter::ParetoRequest request{o.algorithm, o.population, o.generations, o.seed,
                                        o.uniform_init};
   pagmo.check_pareto_request(request);
-  auto scenario = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
+  auto scenario =
+      std::make_shared<const Scenario>(scenario_with_endpoints(o.scenario, o.endpoints));
   const Problem problem{std::make_shared<const Objective>(scenario), {o.control_points, o.degree}};
   std::vector<double> scenario_weights;
   for (const auto& t : problem.objective->terms()) scenario_weights.push_back(t.weight);
@@ -186,6 +189,7 @@ Command add_pareto_command(CLI::App& app) {
       "Pareto front of length, altitude, threat and maneuver over feasible paths "
       "(pagmo2's NSGA-II or MOEA/D): CSV, JSON and SVG figures");
   add_scenario_argument(*command, o->scenario);
+  add_endpoint_options(*command, o->endpoints);
   command->add_option("--algorithm", o->algorithm, "nsga2 or moead")->capture_default_str();
   command
       ->add_option("--population", o->population,

@@ -34,12 +34,14 @@ void add_scenario_overrides(CLI::App& command, ScenarioOverrides& o) {
   command.add_option("--weight", o.weight,
                      "name=value: the weight of one cost term, e.g. threat=2 (repeatable)");
   command.add_option("--samples", o.samples, "Waypoints N of a path (default: the scenario's)");
+  add_endpoint_options(command, o.endpoints);
 }
 
 std::shared_ptr<const Scenario> load_scenario(const std::string& file_or_name,
                                               const ScenarioOverrides& o) {
   Scenario s = resolve_scenario(file_or_name);
   if (o.samples != 0) in_cli_words([&] { override_samples(s, o.samples); });
+  apply_endpoint_options(s, o.endpoints);
   return std::make_shared<const Scenario>(std::move(s));
 }
 

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "common_options.hpp"
+#include "endpoint_options.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
 #include "scenario_argument.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 struct ValidateOptions {
   std::string scenario = "paper";
+  EndpointOptions endpoints;
   CommonOptions common;  // --plugin FILE: besides the scenario's own "plugins"
 };
 
@@ -67,7 +69,7 @@ nlohmann::json summary_json(const Scenario& s) {
 
 int run_validate(const ValidateOptions& o) {
   if (o.common.out_is_file()) check_output_paths({{"--out", o.common.out, ""}});
-  const auto s = std::make_shared<const Scenario>(resolve_scenario(o.scenario));
+  const auto s = std::make_shared<const Scenario>(scenario_with_endpoints(o.scenario, o.endpoints));
   // The objective as plan would build it: the plugins load, every weight the scenario names has
   // its term, and every term fits the scenario's evaluation.samples.
   const auto objective = objective_with_plugins(s, o.common.plugins);
@@ -102,6 +104,7 @@ Command add_validate_command(CLI::App& app) {
   auto* command =
       app.add_subcommand("validate", "Check a scenario; print its derived threat radii");
   add_scenario_argument(*command, options->scenario);
+  add_endpoint_options(*command, options->endpoints);
   add_common_options(*command, options->common,
                      {"Write the summary JSON to this file (-: stdout)",
                       "Print the summary as JSON on stdout (also with --out FILE)"});
