@@ -1,9 +1,6 @@
 #include "plugin_options.hpp"
 
-#include <algorithm>
-
-#include "sprout/extension/pagmo_module.hpp"
-#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/plugins/offered_seeders.hpp"
 
 namespace sprout::cli {
 
@@ -32,29 +29,14 @@ void load_scenario_plugins(const Scenario& scenario) {
   process_plugins().load_for(scenario);
 }
 
-namespace {
-
-SeederRegistry registry_with(bool pagmo, const std::vector<std::string>& plugins) {
-  SeederRegistry registry = builtin_seeder_registry();
-  // pagmo's module costs start-up time that a command using sprout's own seeders need not pay.
-  if (pagmo) add_pagmo_seeders(registry);
-  load_plugins(plugins).add_seeders_to(registry);
-  return registry;
-}
-
-}  // namespace
-
+// The library's one set-up of the seeders on offer, as the Python module gets them.
 SeederRegistry seeder_registry(const std::vector<std::string>& plugins,
                                const std::vector<std::string>& named) {
-  const std::vector<std::string> builtin = builtin_seeder_registry().names();
-  const bool all_builtin = std::all_of(named.begin(), named.end(), [&](const std::string& name) {
-    return std::find(builtin.begin(), builtin.end(), name) != builtin.end();
-  });
-  return registry_with(!all_builtin, plugins);
+  return offered_seeders(load_plugins(plugins), named);
 }
 
 SeederRegistry all_seeders(const std::vector<std::string>& plugins) {
-  return registry_with(true, plugins);
+  return offered_seeders(load_plugins(plugins));
 }
 
 std::shared_ptr<Objective> objective_with_plugins(std::shared_ptr<const Scenario> scenario,

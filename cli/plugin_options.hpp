@@ -23,9 +23,10 @@ const PluginSet& load_plugins(const std::vector<std::string>& files);
 // The plugins the scenario names ("plugins", relative to its file), into the same set.
 void load_scenario_plugins(const Scenario& scenario);
 
-// The built-in seeders, pagmo's, then those of the plugins. pagmo's are left out (and pagmo is
-// not loaded) when every one of `named`, the seeders the command will use, is built in; an
-// unknown name still gets them, for the message's suggestions. all_seeders: pagmo's always.
+// The built-in seeders, pagmo's, then those of the plugins (sprout/plugins/offered_seeders.hpp,
+// with these plugin files loaded). pagmo's are left out (and pagmo is not loaded) when every one
+// of `named`, the seeders the command will use, is built in; an unknown name still gets them, for
+// the message's suggestions. all_seeders: pagmo's always.
 SeederRegistry seeder_registry(const std::vector<std::string>& plugins,
                                const std::vector<std::string>& named);
 SeederRegistry all_seeders(const std::vector<std::string>& plugins);

@@ -8,9 +8,8 @@
 #include "convert.hpp"
 #include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
-#include "sprout/extension/pagmo_module.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
-#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/plugins/offered_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
 #include "sprout/report/plan_report.hpp"
 
@@ -32,12 +31,14 @@ void add_settings(PlanSetup& setup, OptionSetting::Target target,
   }
 }
 
-// As the command line offers them: sprout's own, pagmo's where built, then the plugins'.
+// As the command line offers them, through the same set-up: sprout's own, pagmo's where built,
+// then the plugins'. With `seeder` named, pagmo loads only when it is not one of sprout's own,
+// and a pagmo:* seeder in a build without pagmo is refused saying so.
 SeederRegistry seeder_registry() {
-  SeederRegistry registry = builtin_seeder_registry();
-  add_pagmo_seeders(registry);
-  module_plugins().add_seeders_to(registry);
-  return registry;
+  return offered_seeders(module_plugins());
+}
+SeederRegistry seeder_registry(const std::string& seeder) {
+  return offered_seeders(module_plugins(), {seeder});
 }
 
 }  // namespace
@@ -63,7 +64,7 @@ py::object plan(const py::object& problem, PlanSetup setup, const std::optional<
   in_python_words([&] { setup.validate(); });
   if (!html.empty()) check_scene_file(html);
   const PlanAssembly built = in_python_words(
-      [&] { return build_plan(setup, seeder_registry(), builtin_refiner_registry()); });
+      [&] { return build_plan(setup, seeder_registry(setup.seeder), builtin_refiner_registry()); });
 
   const Problem p{objective_of(problem), built.spline};
   PlanResult result;

@@ -37,6 +37,22 @@ class PagmoSeedersTest(unittest.TestCase):
         self.assertEqual(mine["seeder"], seeder)
         self.assertEqual(len(mine["history"]), 10)
 
+    def test_plan_takes_pagmo_cmaes_by_name_or_says_pagmo_is_not_built(self):
+        scenario = sprout.load_scenario("paper")
+        if "pagmo:cmaes" not in sprout.seeders():
+            with self.assertRaisesRegex(ValueError, "pagmo:cmaes.*built with pagmo2"):
+                sprout.plan(scenario, seeder="pagmo:cmaes", refiner="none", iterations=5)
+            return
+        result = sprout.plan(scenario, seeder="pagmo:cmaes", refiner="none", seed=4,
+                             iterations=8, candidates=1)
+        self.assertEqual(result["seeder"], "pagmo:cmaes")
+        self.assertEqual(len(result["history"]), 8)
+        again = sprout.plan(scenario, seeder="pagmo:cmaes", refiner="none", seed=4,
+                            iterations=8, candidates=1)
+        self.assertEqual(again["history"], result["history"])  # the seed decides
+        with self.assertRaisesRegex(ValueError, "no seeder named 'pagmo:nonesuch'"):
+            sprout.plan(scenario, seeder="pagmo:nonesuch", refiner="none", iterations=5)
+
 
 if __name__ == "__main__":
     unittest.main()
