@@ -8,13 +8,18 @@
 #include "convert.hpp"
 #include "evaluation_dict.hpp"
 #include "sprout/base/input_error.hpp"
+#include "sprout/io/path_io.hpp"
 
 namespace sprout::python {
 namespace {
 
-Waypoints path_argument(const Array& path) {
+// A path checked as `sprout eval --path` checks it, by the same library functions and so in the
+// same words: from the start to the target, and a bounded number of check nodes.
+Waypoints path_argument(const Objective& objective, const Array& path) {
   Waypoints p = to_waypoints(path, "path");
   if (p.size() < 2) throw InputError("path", "needs at least 2 waypoints");
+  require_endpoints(objective.scenario(), p);
+  require_check_node_budget(objective.scenario(), p);
   return p;
 }
 
@@ -47,22 +52,23 @@ void bind_objective(py::module_& m) {
       .def(
           "evaluate",
           [](const PyObjective& o, const Array& path) {
-            return evaluation_dict(o.objective->evaluate(path_argument(path)));
+            return evaluation_dict(o.objective->evaluate(path_argument(*o.objective, path)));
           },
           py::arg("path"),
           "The exact evaluation of an (n, 3) path: total (inf when infeasible), feasible, terms, "
-          "weights, cost, safety, infeasible (as `sprout eval` reports it)")
+          "weights, cost, safety, infeasible (as `sprout eval` reports it). A path that does not "
+          "run from the start to the target is refused (InputError), as by `sprout eval`")
       .def(
           "total",
           [](const PyObjective& o, const Array& path) {
-            return o.objective->total(path_argument(path));
+            return o.objective->total(path_argument(*o.objective, path));
           },
           py::arg("path"), "The exact Z alone (inf when infeasible)")
       .def(
           "surrogate",
           [](const PyObjective& o, const Array& path) {
             Waypoints grad;
-            const double z = o.objective->surrogate(path_argument(path), &grad);
+            const double z = o.objective->surrogate(path_argument(*o.objective, path), &grad);
             return py::make_tuple(z, to_array(grad));
           },
           py::arg("path"),

@@ -117,6 +117,26 @@ class ObjectiveTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "at least 2"):
             self.objective.evaluate(np.zeros((1, 3)))
 
+    def test_a_path_must_run_from_the_start_to_the_target_as_in_sprout_eval(self):
+        f = sprout.FlatObjective(self.objective, len(DETOUR))
+        path = f.path(f.to_vector(DETOUR))
+        with tempfile.TemporaryDirectory() as folder:
+            for part, word in ((path[10:90], "first"), (path[:90], "last")):
+                csv = os.path.join(folder, "part.csv")
+                np.savetxt(csv, part, delimiter=",", header="x,y,z", comments="")
+                cli = subprocess.run([os.environ["SPROUT_CLI"], "eval", "paper", "--path", csv],
+                                     capture_output=True, text=True)
+                self.assertEqual(cli.returncode, 2)
+                for call in (self.objective.evaluate, self.objective.total,
+                             self.objective.surrogate):
+                    with self.assertRaises(ValueError) as caught:
+                        call(part)
+                    self.assertIn("the " + word + " point", str(caught.exception))
+                    # The same check in the same words: the CLI's line is "sprout: error: "
+                    # followed by the module's message.
+                    self.assertIn(str(caught.exception), cli.stderr)
+        self.assertTrue(self.objective.evaluate(path)["feasible"])
+
     def test_surrogate_gradient_in_the_waypoints(self):
         f = sprout.FlatObjective(self.objective, len(DETOUR))
         path = f.path(f.to_vector(DETOUR))

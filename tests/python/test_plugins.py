@@ -4,6 +4,8 @@ Run by CTest with SPROUT_EXAMPLE_PLUGIN and SPROUT_TEST_PLUGIN_DIR set."""
 import os
 import unittest
 
+import numpy as np
+
 import sprout
 
 
@@ -18,8 +20,9 @@ class PluginTest(unittest.TestCase):
         self.assertIn("detour", sprout.seeders())
         objective = sprout.Objective(scenario, weights={"climb_energy": 3})
         self.assertEqual(objective.term_names[-1], "climb_energy")
-        back = scenario.straight_path()[::-1].copy()  # target to start: climbs 50 m
-        self.assertAlmostEqual(objective.evaluate(back)["terms"]["climb_energy"],
+        # Up 50 m above the start, then down to the target: climbs 50 m.
+        climb = np.array([scenario.start, scenario.start + [0, 0, 50], scenario.target])
+        self.assertAlmostEqual(objective.evaluate(climb)["terms"]["climb_energy"],
                                2 * 9.81 * 50 / 1000, places=9)
         r = sprout.plan(objective, seeder="detour", refiner="nlopt", seed=5, iterations=60,
                         candidates=2)
