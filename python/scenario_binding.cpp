@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/io/scenario_io.hpp"
 
@@ -14,6 +15,29 @@ namespace {
 PyScenario with_samples(Scenario s, std::optional<std::size_t> samples) {
   if (samples) override_samples(s, *samples);
   return {std::make_shared<const Scenario>(std::move(s))};
+}
+
+using Coordinates = py::array_t<double, py::array::forcecast>;
+
+// ground()'s x or y: a number or anything NumPy makes an array of numbers of.
+Coordinates coordinates(const py::object& value, const char* name) {
+  try {
+    return value.cast<Coordinates>();
+  } catch (const py::cast_error&) {
+    throw InputError(name, "must be a number or an array of numbers, got " +
+                               py::cast<std::string>(py::repr(value)));
+  }
+}
+
+// As NumPy broadcasts them; the message names both shapes (vectorize's own is a RuntimeError).
+void require_broadcastable(const Coordinates& x, const Coordinates& y) {
+  try {
+    py::module_::import("numpy").attr("broadcast_shapes")(x.attr("shape"), y.attr("shape"));
+  } catch (const py::error_already_set&) {
+    throw InputError("x, y", "shapes " + py::cast<std::string>(py::str(x.attr("shape"))) + " and " +
+                                 py::cast<std::string>(py::str(y.attr("shape"))) +
+                                 " do not broadcast together");
+  }
 }
 
 py::array_t<double> point(const Vec3& p) {
@@ -46,8 +70,19 @@ void bind_scenario(py::module_& m) {
           py::arg("count") = py::none(), "The straight start-target line as an (n, 3) array")
       .def(
           "ground",
-          [](const PyScenario& s, double x, double y) { return s.scenario->ground(x, y); },
-          py::arg("x"), py::arg("y"), "Terrain height under (x, y), m (0 without terrain)")
+          [](const PyScenario& s, const py::object& x, const py::object& y) {
+            // Vectorised: NumPy arrays of x and y (broadcast together) give an array of that
+            // shape, scalars a float, so that a whole grid is one call, not a Python loop.
+            const Coordinates at_x = coordinates(x, "x"), at_y = coordinates(y, "y");
+            require_broadcastable(at_x, at_y);
+            const Scenario& scenario = *s.scenario;
+            auto height = py::vectorize(
+                [&scenario](double east, double north) { return scenario.ground(east, north); });
+            return height(at_x, at_y);
+          },
+          py::arg("x"), py::arg("y"),
+          "Terrain height under (x, y), m (0 without terrain); x and y may be NumPy arrays "
+          "(broadcast together, the answer of their shape) or scalars (a float)")
       .def(
           "absolute_path",
           [](const PyScenario& s, const Array& path) {

@@ -66,6 +66,21 @@ class ScenarioTest(unittest.TestCase):
         self.assertAlmostEqual(s.ground(1250, 750), 30)
         self.assertAlmostEqual(s.ground(500, 500), 30)  # bilinear: (10 + 20 + 40 + 50) / 4
 
+    def test_ground_takes_arrays_as_well_as_scalars(self):
+        s = sprout.load_scenario("paper")
+        x, y = np.meshgrid(np.linspace(0, 1045, 7), np.linspace(0, 879, 5))
+        heights = s.ground(x, y)
+        self.assertEqual(heights.shape, (5, 7))
+        for i in range(5):
+            for j in range(7):
+                self.assertEqual(heights[i, j], s.ground(float(x[i, j]), float(y[i, j])))
+        self.assertIsInstance(s.ground(500, 400), float)
+        np.testing.assert_array_equal(s.ground(np.array([500.0, 600.0]), 400),  # broadcast
+                                      [s.ground(500, 400), s.ground(600, 400)])
+        self.assertEqual(s.ground([[500.0]], [[400.0]]).shape, (1, 1))
+        with self.assertRaises(ValueError):  # shapes that do not broadcast
+            s.ground(np.zeros(3), np.zeros(4))
+
     def test_bad_input_is_a_value_error_naming_the_field(self):
         with self.assertRaises(ValueError) as caught:
             sprout.scenario_from_dict({"uav": {"sped": 20}})
