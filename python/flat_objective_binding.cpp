@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "evaluation_dict.hpp"
+#include "pickle_state.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/objective/flat_objective.hpp"
 
@@ -17,7 +18,21 @@ namespace {
 class PyFlat {
  public:
   PyFlat(const PyObjective& objective, std::size_t control_points, int degree)
-      : objective_(objective.objective), flat_(objective_, control_points, degree) {}
+      : source_(objective),
+        objective_(objective.objective),
+        flat_(objective_, control_points, degree),
+        control_points_(control_points),
+        degree_(degree) {}
+
+  // What pickle stores: the objective's state and the arguments it was made with.
+  py::tuple state() const {
+    return py::make_tuple(objective_state(source_), control_points_, degree_);
+  }
+  static PyFlat from_state(const py::tuple& state) {
+    if (state.size() != 3) throw InputError("pickle", "not the state of a sprout.FlatObjective");
+    return PyFlat(objective_from_state(state[0].cast<py::tuple>()), py::cast<std::size_t>(state[1]),
+                  py::cast<int>(state[2]));
+  }
 
   const FlatObjective& flat() const { return flat_; }
   std::vector<double> x(const Array& x) const { return to_vector(x, flat_.dimension(), "x"); }
@@ -36,8 +51,11 @@ class PyFlat {
   }
 
  private:
+  PyObjective source_;
   std::shared_ptr<const Objective> objective_;  // keeps the scenario alive for constraints_
   FlatObjective flat_;
+  std::size_t control_points_;
+  int degree_;
   std::unique_ptr<PathConstraints> constraints_;
   double margin_ = 0;
 };
@@ -50,6 +68,7 @@ void bind_flat_objective(py::module_& m) {
                      "B-spline from the start to the target (x, y, z of each, in order)")
       .def(py::init<const PyObjective&, std::size_t, int>(), py::arg("objective"),
            py::arg("control_points") = 12, py::arg("degree") = 3)
+      .def(py::pickle([](const PyFlat& f) { return f.state(); }, &PyFlat::from_state))
       .def_property_readonly("dimension", [](const PyFlat& f) { return f.flat().dimension(); })
       .def_property_readonly("control_point_count",
                              [](const PyFlat& f) { return f.flat().basis().control_points(); })

@@ -7,6 +7,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "evaluation_dict.hpp"
+#include "pickle_state.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 
@@ -93,6 +94,7 @@ void bind_objective(py::module_& m) {
                              })
       .def_property_readonly(
           "scenario", [](const PyObjective& o) { return PyScenario{o.objective->scenario_ptr()}; })
+      .def(py::pickle(&objective_state, &objective_from_state))
       .def("__repr__", [](const PyObjective& o) {
         return "<sprout.Objective on '" + o.objective->scenario().name + "', " +
                std::to_string(o.objective->terms().size()) + " terms>";

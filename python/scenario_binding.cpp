@@ -5,6 +5,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "pickle_state.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/io/scenario_io.hpp"
@@ -96,6 +97,7 @@ void bind_scenario(py::module_& m) {
       .def(
           "to_dict", [](const PyScenario& s) { return to_python(scenario_to_json(*s.scenario)); },
           "The complete scenario document, defaults written out")
+      .def(py::pickle(&scenario_state, &scenario_from_state))
       .def("__repr__", [](const PyScenario& s) {
         return "<sprout.Scenario '" + s.scenario->name + "', " +
                std::to_string(s.scenario->threats.size()) + " threats>";
