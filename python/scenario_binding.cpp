@@ -24,7 +24,7 @@ using Coordinates = py::array_t<double, py::array::forcecast>;
 Coordinates coordinates(const py::object& value, const char* name) {
   try {
     return value.cast<Coordinates>();
-  } catch (const py::cast_error&) {
+  } catch (const std::exception&) {  // NumPy's ValueError, or pybind11's cast_error
     throw InputError(name, "must be a number or an array of numbers, got " +
                                py::cast<std::string>(py::repr(value)));
   }

@@ -78,8 +78,10 @@ class ScenarioTest(unittest.TestCase):
         np.testing.assert_array_equal(s.ground(np.array([500.0, 600.0]), 400),  # broadcast
                                       [s.ground(500, 400), s.ground(600, 400)])
         self.assertEqual(s.ground([[500.0]], [[400.0]]).shape, (1, 1))
-        with self.assertRaises(ValueError):  # shapes that do not broadcast
+        with self.assertRaisesRegex(ValueError, r"x, y: shapes \(3,\) and \(4,\) do not broadcast"):
             s.ground(np.zeros(3), np.zeros(4))
+        with self.assertRaisesRegex(ValueError, "x: must be a number or an array of numbers"):
+            s.ground("east", 400)
 
     def test_bad_input_is_a_value_error_naming_the_field(self):
         with self.assertRaises(ValueError) as caught:
