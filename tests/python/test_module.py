@@ -66,6 +66,23 @@ class ScenarioTest(unittest.TestCase):
         self.assertAlmostEqual(s.ground(1250, 750), 30)
         self.assertAlmostEqual(s.ground(500, 500), 30)  # bilinear: (10 + 20 + 40 + 50) / 4
 
+    def test_ground_takes_arrays_as_well_as_scalars(self):
+        s = sprout.load_scenario("paper")
+        x, y = np.meshgrid(np.linspace(0, 1045, 7), np.linspace(0, 879, 5))
+        heights = s.ground(x, y)
+        self.assertEqual(heights.shape, (5, 7))
+        for i in range(5):
+            for j in range(7):
+                self.assertEqual(heights[i, j], s.ground(float(x[i, j]), float(y[i, j])))
+        self.assertIsInstance(s.ground(500, 400), float)
+        np.testing.assert_array_equal(s.ground(np.array([500.0, 600.0]), 400),  # broadcast
+                                      [s.ground(500, 400), s.ground(600, 400)])
+        self.assertEqual(s.ground([[500.0]], [[400.0]]).shape, (1, 1))
+        with self.assertRaisesRegex(ValueError, r"x, y: shapes \(3,\) and \(4,\) do not broadcast"):
+            s.ground(np.zeros(3), np.zeros(4))
+        with self.assertRaisesRegex(ValueError, "x: must be a number or an array of numbers"):
+            s.ground("east", 400)
+
     def test_bad_input_is_a_value_error_naming_the_field(self):
         with self.assertRaises(ValueError) as caught:
             sprout.scenario_from_dict({"uav": {"sped": 20}})
@@ -116,6 +133,26 @@ class ObjectiveTest(unittest.TestCase):
             self.objective.evaluate(np.zeros(4))
         with self.assertRaisesRegex(ValueError, "at least 2"):
             self.objective.evaluate(np.zeros((1, 3)))
+
+    def test_a_path_must_run_from_the_start_to_the_target_as_in_sprout_eval(self):
+        f = sprout.FlatObjective(self.objective, len(DETOUR))
+        path = f.path(f.to_vector(DETOUR))
+        with tempfile.TemporaryDirectory() as folder:
+            for part, word in ((path[10:90], "first"), (path[:90], "last")):
+                csv = os.path.join(folder, "part.csv")
+                np.savetxt(csv, part, delimiter=",", header="x,y,z", comments="")
+                cli = subprocess.run([os.environ["SPROUT_CLI"], "eval", "paper", "--path", csv],
+                                     capture_output=True, text=True)
+                self.assertEqual(cli.returncode, 2)
+                for call in (self.objective.evaluate, self.objective.total,
+                             self.objective.surrogate):
+                    with self.assertRaises(ValueError) as caught:
+                        call(part)
+                    self.assertIn("the " + word + " point", str(caught.exception))
+                    # The same check in the same words: the CLI's line is "sprout: error: "
+                    # followed by the module's message.
+                    self.assertIn(str(caught.exception), cli.stderr)
+        self.assertTrue(self.objective.evaluate(path)["feasible"])
 
     def test_surrogate_gradient_in_the_waypoints(self):
         f = sprout.FlatObjective(self.objective, len(DETOUR))
