@@ -19,6 +19,32 @@ AltitudeFrame frame_of(const std::string& name) {
   throw InputError("--altitude-frame", "must be relative (above home) or amsl, got '" + name + "'");
 }
 
+std::string clearance_metres_text(double metres) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f m", metres);
+  return text;
+}
+
+// The thinned mission's lowest leg, when it is below --min-clearance: thinning has put back every
+// waypoint that could lift it, so that leg is one of the path's own.
+void require_min_clearance(const PathExportOptions& o, const Waypoints& path,
+                           const ThinnedPath& thinned) {
+  if (!o.min_clearance) return;
+  const std::size_t leg = lowest_leg(thinned.legs);
+  const LegClearance& low = thinned.legs[leg];
+  if (low.metres >= *o.min_clearance) return;
+  char where[128];
+  std::snprintf(where, sizeof where, "(%.2f, %.2f, %.2f)", low.where.x(), low.where.y(),
+                low.where.z());
+  throw InputError(
+      "--min-clearance",
+      "the path cannot keep " + clearance_metres_text(*o.min_clearance) +
+          " above the ground, even with every waypoint kept: its worst leg, waypoint " +
+          std::to_string(thinned.kept[leg]) + " to " + std::to_string(thinned.kept[leg + 1]) +
+          " of " + std::to_string(path.size()) + ", flies " + clearance_metres_text(low.metres) +
+          " above it at " + where + "; no mission file was written");
+}
+
 }  // namespace
 
 std::vector<OutputFile> PathExportOptions::requested() const {
@@ -45,12 +71,25 @@ void add_path_export_options(CLI::App& command, PathExportOptions& o) {
       .add_option("--altitude-frame", o.altitude_frame,
                   "Mission altitudes: relative (above home, MAVLink frame 3) or amsl (frame 0)")
       ->capture_default_str();
+  command.add_option_function<double>(
+      "--min-clearance", [&o](const double& metres) { o.min_clearance = metres; },
+      "Mission legs: metres each keeps above the ground, checked densely; waypoints are put back "
+      "to keep it, and a path that cannot is refused (default: the plan's uav.safe_radius rule)");
 }
 
 void check_path_exports(const PathExportOptions& o, const Scenario& scenario) {
   frame_of(o.altitude_frame);
   if (!(o.thin >= 0) || !std::isfinite(o.thin) || o.thin > 1e4) {
     throw InputError("--thin", "must be a distance between 0 and 10000 m");
+  }
+  if (o.min_clearance) {
+    if (!std::isfinite(*o.min_clearance) || *o.min_clearance < 0 || *o.min_clearance > 1e4) {
+      throw InputError("--min-clearance", "must be a height between 0 and 10000 m");
+    }
+    if (!o.wants_mission()) {
+      throw InputError("--min-clearance",
+                       "applies to the mission legs: add --plan, --wpl or --geojson");
+    }
   }
   if (o.wants_mission()) make_geo_frame(scenario.geo);  // throws "geo: is required ..."
 }
@@ -74,14 +113,17 @@ std::vector<OutputFile> path_export_files(const PathExportOptions& o, const Scen
   std::vector<OutputFile> files;
   if (!o.csv.empty()) files.push_back({"--csv", o.csv, path_csv(path)});
   if (!o.wants_mission()) return files;
-  const ThinnedPath thinned = thin_path(scenario, path, o.thin);
+  const ThinnedPath thinned = thin_path(scenario, path, o.thin, o.min_clearance);
+  require_min_clearance(o, path, thinned);
   const Mission mission = make_mission(scenario, thinned.points, frame_of(o.altitude_frame));
   if (!o.plan.empty()) files.push_back({"--plan", o.plan, qgc_plan_text(mission)});
   if (!o.wpl.empty()) files.push_back({"--wpl", o.wpl, qgc_wpl_text(mission)});
   if (!o.geojson.empty()) {
     files.push_back({"--geojson", o.geojson, geojson_text(mission, scenario.name)});
   }
-  if (summary) *summary = summarise_mission(path, thinned, o.thin, o.altitude_frame, mission);
+  if (summary)
+    *summary = summarise_mission(scenario, path, thinned, o.thin, o.altitude_frame, mission,
+                                 o.min_clearance);
   return files;
 }
 

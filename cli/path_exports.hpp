@@ -19,6 +19,9 @@ struct PathExportOptions {
   std::string csv, plan, wpl, geojson;
   double thin = 2.0;                        // metres
   std::string altitude_frame = "relative";  // or "amsl"
+  // Metres every mission leg keeps above the ground; unset: the plan's own terrain rule only
+  // (check nodes uav.safe_radius above the terrain).
+  std::optional<double> min_clearance;
   bool wants_mission() const { return !plan.empty() || !wpl.empty() || !geojson.empty(); }
   // The files asked for, without text yet (for check_output_paths).
   std::vector<OutputFile> requested() const;
@@ -27,7 +30,8 @@ struct PathExportOptions {
 void add_path_export_options(CLI::App& command, PathExportOptions& options);
 
 // Refuses, before any work, what cannot be exported: a mission without the scenario's "geo",
-// an unknown --altitude-frame, a bad --thin. Throws InputError naming the option or field.
+// an unknown --altitude-frame, a bad --thin or --min-clearance. Throws InputError naming the option
+// or field.
 void check_path_exports(const PathExportOptions& options, const Scenario& scenario);
 
 // check_path_exports, then check_output_paths over these files and the command's --out, --svg
@@ -37,7 +41,8 @@ void check_outputs(const PathExportOptions& options, const Scenario& scenario,
                    const std::string& html = "");
 
 // The files for `path`. `summary` receives the mission's summary (waypoints before and after
-// thinning, the exact check of the thinned legs) when a mission file is asked for.
+// thinning, the exact check of the thinned legs) when a mission file is asked for. Throws
+// InputError("--min-clearance", ...) when even the whole path has a leg below it.
 std::vector<OutputFile> path_export_files(const PathExportOptions& options,
                                           const Scenario& scenario, const Waypoints& path,
                                           std::optional<MissionSummary>* summary);

@@ -11,6 +11,8 @@ target_include_directories(sprout_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # This saves a third of the suite's compile time, and the suite runs as fast.
 target_compile_options(sprout_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 target_link_libraries(sprout_tests PRIVATE sprout::sprout doctest::doctest GDAL::GDAL sprout_warnings)
+# GeographicLib itself: the mission tests convert the files' positions back independently.
+target_link_libraries(sprout_tests PRIVATE PkgConfig::GEOGRAPHICLIB)
 
 # Tests may read the team's shared data beside the project; a user's clone has none, and those
 # tests then report themselves skipped (they print "SKIPPED:").

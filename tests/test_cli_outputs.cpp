@@ -2,6 +2,7 @@
 // (--plan, --wpl, --geojson) with --thin and --altitude-frame; all or none of them.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -170,4 +171,65 @@ TEST_CASE("cli outputs: eval exports a given path, and writes to a pipe in place
       dir, "eval paper --straight --out " + quoted(fifo.string()) + " & " + reader + "; wait");
   CHECK(std::filesystem::is_fifo(fifo));
   CHECK(parse_json(read_text(dir.file("from-pipe.json"))).at("waypoints") == 100);
+}
+
+TEST_CASE("cli outputs: --min-clearance keeps the mission legs above the ground, or refuses") {
+  TempDir dir;
+  const std::string planned = in(dir, "planned.json");
+  REQUIRE(run_sprout(dir,
+                     "plan " + geo_example() + " --iterations 20 --refine none -q --out " + planned)
+              .code == 0);
+  const std::string eval = "eval " + geo_example() + " --path " + planned;
+  // Without it: the lowest leg is reported, and nothing is put back for it.
+  const Run plain =
+      run_sprout(dir, eval + " --plan " + in(dir, "a.plan") + " --out " + in(dir, "a.json"));
+  check_clean(plain);
+  REQUIRE(plain.code == 0);
+  CHECK(contains(plain.err, "lowest leg "));
+  CHECK_FALSE(contains(plain.err, "--min-clearance"));
+  const json a = parse_json(read_text(dir.file("a.json"))).at("mission");
+  CHECK(a.at("min_clearance").is_null());
+  CHECK(a.at("restored_for_clearance") == 0);
+  const double lowest = a.at("min_leg_clearance");
+  CHECK(lowest >= 10);  // the plan's own rule: R_u above the terrain
+  // The whole path's legs (a thinned leg may fly higher, where it skips a dip of the path).
+  REQUIRE(run_sprout(dir,
+                     eval + " --thin 0 --plan " + in(dir, "f.plan") + " --out " + in(dir, "f.json"))
+              .code == 0);
+  const double dense =
+      parse_json(read_text(dir.file("f.json"))).at("mission").at("min_leg_clearance");
+  CHECK(dense >= 10);
+
+  // Between the two, when there is room: waypoints come back and every leg keeps it.
+  if (dense > lowest + 0.2) {
+    const double asked = 0.5 * (lowest + dense);
+    const Run kept =
+        run_sprout(dir, eval + " --min-clearance " + std::to_string(asked) + " --plan " +
+                            in(dir, "k.plan") + " --out " + in(dir, "k.json"));
+    check_clean(kept);
+    REQUIRE(kept.code == 0);
+    CHECK(contains(kept.err, "for --min-clearance"));
+    const json k = parse_json(read_text(dir.file("k.json"))).at("mission");
+    CHECK(k.at("min_leg_clearance").get<double>() >= asked);
+    CHECK(k.at("restored_for_clearance").get<int>() >= 1);
+    CHECK(k.at("mission_waypoints").get<int>() > a.at("mission_waypoints").get<int>());
+  }
+  // What the whole path cannot keep is refused: one line naming the option, the worst leg and its
+  // clearance; no file at all.
+  const Run refused = run_sprout(
+      dir, "plan " + geo_example() + " --iterations 20 --refine none --min-clearance " +
+               std::to_string(std::max(dense, lowest) + 5) + " --plan " + in(dir, "r.plan") +
+               " --wpl " + in(dir, "r.waypoints") + " --out " + in(dir, "r.json"));
+  check_bad_input(refused, {"--min-clearance", "worst leg", "waypoint", "above it at"});
+  for (const char* name : {"r.plan", "r.waypoints", "r.json"}) check_no_output_file(dir, name);
+  // Bad values, and the option without a mission file, are refused before any work.
+  for (const char* value : {"-1", "nan", "inf", "20000"}) {
+    CAPTURE(value);
+    check_bad_input(
+        run_sprout(dir, eval + " --min-clearance " + value + " --plan " + in(dir, "b.plan")),
+        {"--min-clearance", "between 0 and 10000"});
+  }
+  check_bad_input(run_sprout(dir, eval + " --min-clearance 5"),
+                  {"--min-clearance", "--plan, --wpl or --geojson"});
+  check_no_output_file(dir, "b.plan");
 }

@@ -31,6 +31,7 @@ Mission make_mission(const Scenario& scenario, const Waypoints& points, Altitude
   for (std::size_t i = 0; i < points.size(); ++i) {
     m.waypoints.push_back(finite_geodetic(*geo, points[i], i));
   }
+  m.exclusion_circles = exclusion_circles(scenario, *geo);
   return m;
 }
 

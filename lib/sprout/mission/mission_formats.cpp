@@ -43,6 +43,15 @@ std::string wpl_line(int index, bool current, int frame, int command, const GeoP
   return line;
 }
 
+// QGroundControl's geofence circle (version 1): exclusion, since a threat is a place not to go.
+json fence_circle(const FenceCircle& c) {
+  return {{"circle",
+           {{"center", {degrees(c.center.lat_deg), degrees(c.center.lon_deg)}},
+            {"radius", metres(c.radius_m)}}},
+          {"inclusion", false},
+          {"version", 1}};
+}
+
 }  // namespace
 
 std::string qgc_plan_text(const Mission& m) {
@@ -55,21 +64,22 @@ std::string qgc_plan_text(const Mission& m) {
     items.push_back(
         plan_item(jump_id++, kNavWaypoint, frame, m.waypoints[i], m.item_altitude(m.waypoints[i])));
   }
-  json plan = {
-      {"fileType", "Plan"},
-      {"version", 1},
-      {"groundStation", "sprout"},
-      {"geoFence", {{"circles", json::array()}, {"polygons", json::array()}, {"version", 2}}},
-      {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
-      {"mission",
-       {{"version", 2},
-        {"firmwareType", kAutopilotGeneric},
-        {"vehicleType", kFixedWing},
-        {"cruiseSpeed", m.cruise_speed},
-        {"hoverSpeed", 5},
-        {"plannedHomePosition",
-         {degrees(m.home.lat_deg), degrees(m.home.lon_deg), metres(m.home.alt_amsl)}},
-        {"items", items}}}};
+  json circles = json::array();
+  for (const auto& c : m.exclusion_circles) circles.push_back(fence_circle(c));
+  json plan = {{"fileType", "Plan"},
+               {"version", 1},
+               {"groundStation", "sprout"},
+               {"geoFence", {{"circles", circles}, {"polygons", json::array()}, {"version", 2}}},
+               {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
+               {"mission",
+                {{"version", 2},
+                 {"firmwareType", kAutopilotGeneric},
+                 {"vehicleType", kFixedWing},
+                 {"cruiseSpeed", m.cruise_speed},
+                 {"hoverSpeed", 5},
+                 {"plannedHomePosition",
+                  {degrees(m.home.lat_deg), degrees(m.home.lon_deg), metres(m.home.alt_amsl)}},
+                 {"items", items}}}};
   return plan.dump(4) + "\n";
 }
 

@@ -67,9 +67,20 @@ bool same_kinds(const SafetyReport& thinned, const SafetyReport& input) {
   return true;
 }
 
+// Puts back the farthest dropped waypoint of the leg from kept[leg] to kept[leg + 1]; false when
+// the leg has none.
+bool restore_farthest(const Waypoints& path, const std::vector<std::size_t>& kept, std::size_t leg,
+                      std::vector<bool>& keep) {
+  const std::size_t i = farthest_between(path, kept[leg], kept[leg + 1], nullptr);
+  if (i == kept[leg + 1] || keep[i]) return false;
+  keep[i] = true;
+  return true;
+}
+
 }  // namespace
 
-ThinnedPath thin_path(const Scenario& scenario, const Waypoints& path, double tolerance) {
+ThinnedPath thin_path(const Scenario& scenario, const Waypoints& path, double tolerance,
+                      std::optional<double> min_clearance) {
   if (!(tolerance >= 0) || !std::isfinite(tolerance)) {
     throw InputError("thin", "must be a finite distance >= 0 m");
   }
@@ -87,19 +98,29 @@ ThinnedPath thin_path(const Scenario& scenario, const Waypoints& path, double to
       out.kept.push_back(i);
     }
     out.safety = assess_safety(scenario, out.points);
-    if (out.safety.feasible || same_kinds(out.safety, input_safety)) break;
-    // Put back one dropped waypoint per offending leg, then check again.
+    out.legs = leg_clearances(scenario, out.points);
     bool restored = false;
-    for (const auto& v : out.safety.violations) {
-      const std::size_t leg = offending_leg(v, out.kept.size() - 1);
-      const std::size_t i = farthest_between(path, out.kept[leg], out.kept[leg + 1], nullptr);
-      if (i != out.kept[leg + 1] && !keep[i]) {
-        keep[i] = true;
-        ++out.restored;
-        restored = true;
+    if (!out.safety.feasible && !same_kinds(out.safety, input_safety)) {
+      // Put back one dropped waypoint per offending leg, then check again.
+      for (const auto& v : out.safety.violations) {
+        if (restore_farthest(path, out.kept, offending_leg(v, out.kept.size() - 1), keep)) {
+          ++out.restored;
+          restored = true;
+        }
+      }
+      if (restored) continue;
+      break;  // cannot happen while a leg has dropped points; kept as a guard
+    }
+    if (min_clearance) {
+      for (std::size_t leg = 0; leg < out.legs.size(); ++leg) {
+        if (out.legs[leg].metres >= *min_clearance) continue;
+        if (restore_farthest(path, out.kept, leg, keep)) {
+          ++out.restored_for_clearance;
+          restored = true;
+        }
       }
     }
-    if (!restored) break;  // cannot happen while a leg has dropped points; kept as a guard
+    if (!restored) break;
   }
   return out;
 }
