@@ -1,7 +1,8 @@
 // Every command in a ```sh block of the user docs is run as written, so that the docs stay true:
 // in a fresh folder, with examples/ read from the repository, each must exit 0 (or the code its
-// line names with "# exits N"). Commands on the team's DEM are a test of their own, skipped
-// (and counted as skipped by CTest) when ../shared is not there.
+// line names with "# exits N"). A plain ``` block's "mission: " lines are what the last command
+// before it prints on stderr, word for word. Commands on the team's DEM are a test of their own,
+// skipped (and counted as skipped by CTest) when ../shared is not there.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
@@ -18,17 +19,32 @@ namespace {
 struct Example {
   std::string command;  // the arguments after "sprout"
   int expected = 0;
+  std::vector<std::string> stderr_lines;  // documented lines it prints on stderr
 };
+
+// The lines a plain block documents word for word: the mission summary (the plan summary beside
+// it has a timing in it; error lines in the docs often show a file that is not there).
+bool documented_stderr_line(const std::string& line) {
+  return line.rfind("mission: ", 0) == 0;
+}
 
 std::vector<Example> sh_examples(const std::filesystem::path& markdown) {
   std::vector<Example> examples;
-  bool in_sh = false;
+  enum class Block { none, sh, plain, other } block = Block::none;
   const std::regex exits("#\\s*exits\\s+(\\d+)");
   for (const auto& line : lines_of(read_text(markdown))) {
     if (line.rfind("```", 0) == 0) {
-      in_sh = !in_sh && line == "```sh";
+      if (block != Block::none) {
+        block = Block::none;
+      } else {
+        block = line == "```sh" ? Block::sh : line == "```" ? Block::plain : Block::other;
+      }
       continue;
     }
+    if (block == Block::plain && documented_stderr_line(line) && !examples.empty()) {
+      examples.back().stderr_lines.push_back(line);
+    }
+    const bool in_sh = block == Block::sh;
     std::size_t arguments = 0;
     for (const char* prefix : {"sprout ", "build/bin/sprout "}) {
       if (line.rfind(prefix, 0) == 0) arguments = std::string(prefix).size();
@@ -83,6 +99,11 @@ std::size_t run_doc_examples(bool on_dem) {
       CAPTURE(err);
       REQUIRE(WIFEXITED(status));
       CHECK(WEXITSTATUS(status) == e.expected);
+      const auto printed = lines_of(err);
+      for (const auto& line : e.stderr_lines) {
+        CAPTURE(line);
+        CHECK(std::find(printed.begin(), printed.end(), line) != printed.end());
+      }
       // The README's commands are a new user's first: none floods the terminal (a plan's JSON is
       // 25 KB; they write it to a file and show the one-line summary). `list` is the exception:
       // its listing of every seeder's options is what it is asked for.
