@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "finite_number.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/scenario_io.hpp"
 #include "sprout/scenario/scenario_endpoints.hpp"
@@ -15,17 +16,7 @@ constexpr const char* kEndpointForm =
     "expects X,Y,Z (z absolute) or X,Y,agl=H (H metres above the terrain)";
 
 double endpoint_number(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) {
-    throw InputError(option, "'" + text + "' is not a finite number");
-  }
-  return value;
+  return parse_finite_number(text, option);
 }
 
 std::optional<EndpointPlacement> parse_endpoint(const std::string& text,

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "endpoint_options.hpp"
+#include "finite_number.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
 #include "scenario_argument.hpp"
@@ -74,16 +75,8 @@ std::vector<double> parse_weights(const std::string& text, const std::vector<dou
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(v) || v < 0) {
-      throw InputError("--weights", "'" + item + "' is not a finite number >= 0");
-    }
+    const double v = parse_finite_number(item, "--weights");
+    if (v < 0) throw InputError("--weights", "'" + item + "' is not a finite number >= 0");
     w.push_back(v);
   }
   if (w.size() != scenario.size()) {

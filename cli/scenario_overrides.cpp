@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "finite_number.hpp"
 #include "library_words.hpp"
 #include "plugin_options.hpp"
 #include "sprout/base/input_error.hpp"
@@ -12,16 +13,7 @@ namespace sprout::cli {
 namespace {
 
 double parse_weight(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) {
-    throw InputError(option, "'" + text + "' is not a number");
-  }
+  const double value = parse_finite_number(text, option);
   if (value < 0) throw InputError(option, "weights must be >= 0, got " + text);
   return value;
 }
