@@ -89,7 +89,10 @@ TEST_CASE("endpoints: bad --start and --target are one message naming the option
       {"--start 850,750,250", {"--start", "must differ from the target", "(850, 750, 250)"}},
       {"--target 100,100,300", {"--target", "must differ from start"}},
   };
-  for (const auto& [args, words] : cases) {
+  // Not a structured binding: clang 14 cannot capture one in CAPTURE's lambda.
+  for (const auto& entry : cases) {
+    const std::string& args = entry.first;
+    const std::vector<std::string>& words = entry.second;
     for (const char* command : {"plan", "eval --straight", "validate"}) {
       CAPTURE(args);
       CAPTURE(command);
