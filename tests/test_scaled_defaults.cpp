@@ -79,7 +79,8 @@ ScenarioScale unlimited_scale(double distance) {
 }  // namespace
 
 TEST_CASE("scaled defaults: the paper's map gives exactly the paper's lengths") {
-  const Scenario& paper = *test::paper();
+  const auto paper_scenario = test::paper();  // held: test::paper() returns a fresh shared_ptr
+  const Scenario& paper = *paper_scenario;
   const ScenarioScale scale = scale_of(paper);
   CHECK(scale.distance == paper_distance());
   CHECK(scale.band == 300);  // 100-400 m inside the box's 0-400 m
