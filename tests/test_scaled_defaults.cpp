@@ -52,6 +52,7 @@ std::shared_ptr<const Scenario> scaled_paper(const test::TempDir& dir, double km
 struct PlannedRun {
   PlanResult result;
   nlohmann::json report;
+  std::string summary;  // the stderr line
 };
 
 // `sprout plan` as the command line runs it: the set-up's defaults (MSPGPP and SLSQP) but the
@@ -67,8 +68,10 @@ PlannedRun plan_default(const std::shared_ptr<const Scenario>& scenario, std::ui
   const PlanAssembly a = build_plan(setup, builtin_seeder_registry(), builtin_refiner_registry());
   const auto objective = std::make_shared<const Objective>(scenario);
   const Problem problem{objective, a.spline};
-  PlannedRun run{plan_path(problem, *a.seeder, a.refiner.get(), a.request), {}};
-  run.report = plan_report_json(run.result, plan_labels(setup, a, scenario->name), *objective);
+  PlannedRun run{plan_path(problem, *a.seeder, a.refiner.get(), a.request), {}, {}};
+  const PlanLabels labels = plan_labels(setup, a, scenario->name);
+  run.report = plan_report_json(run.result, labels, *objective);
+  run.summary = plan_summary_text(run.result, labels);
   return run;
 }
 
@@ -266,4 +269,31 @@ TEST_CASE("scaled defaults: the command line exits 1 with the straight line in J
   CHECK(report.at("status") == "no feasible path");
   CHECK(report.at("path").size() == 100);
   CHECK(test::contains(test::read_text(dir.file("r.svg")), "class=\"path\""));
+}
+
+TEST_CASE("scaled defaults: a feasible straight line stands as the seed when the seeder finds none") {
+  // The 20 km layout without its threats: the straight line is feasible, while MSPGPP with the
+  // paper's 20 m step cannot reach the target (its buds die after 150 growths, 3 km).
+  const test::TempDir dir;
+  auto layout = nlohmann::json::parse(scaled_paper_json(20));
+  layout["threats"] = nlohmann::json::array();
+  const auto scenario = std::make_shared<const Scenario>(
+      load_scenario_file(dir.write("open.json", layout.dump())));
+  const PlannedRun run = plan_default(scenario, 1, {"step=20"});
+  REQUIRE(run.result.found());
+  CHECK(run.result.straight_line_reported);
+  CHECK(run.result.seeding.best_infeasible.empty());
+  REQUIRE(run.result.seeding.candidates.size() == 1);
+  const Candidate& seed = run.result.seeding.candidates.front();
+  CHECK(seed.evaluation.feasible);
+  CHECK(seed.evaluation.term("length") ==
+        doctest::Approx((scenario->target - scenario->start).norm()).epsilon(1e-9));
+  CHECK(test::contains(run.result.seed_stage.message, "stands as the seed"));
+  CHECK(run.result.candidates.front().evaluation.feasible);
+  CHECK(run.result.candidates.front().evaluation.total <= seed.evaluation.total);
+  const auto& stages = run.report.at("stages");
+  CHECK(stages.at(0).at("message") == run.result.seed_stage.message);
+  CHECK(stages.at(0).at("cost").get<double>() == seed.evaluation.total);
+  CAPTURE(run.summary);
+  CHECK(test::contains(run.summary, "the straight start-target line is the seed, refined"));
 }

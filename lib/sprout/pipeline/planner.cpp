@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <string_view>
 
 #include "sprout/base/input_error.hpp"
+#include "sprout/base/parallel_for.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/path/bspline.hpp"
 #include "sprout/path/route.hpp"
@@ -24,8 +24,6 @@ double tighter(double a, double b) {
   if (b <= 0) return a;
   return std::min(a, b);
 }
-
-constexpr const char* kStraightLineFails = "the straight start-target line fails: ";
 
 // The straight start-target line as a candidate: the problem's B-spline with its control points
 // evenly along the line (whose samples lie on it), scored exactly.
@@ -57,14 +55,18 @@ std::string PlanResult::failure_reason() const {
         seeding.advice.empty()
             ? "try --iterations " + std::to_string(2 * seeding.iterations) + " or another --seeder"
             : seeding.advice;
-    std::string line = straight_line_hint;
-    if (straight_line_reported) {
-      line = line.empty() ? "the straight start-target line is reported instead"
-                          : "the straight start-target line is reported instead; it fails: " +
-                                line.substr(std::string_view(kStraightLineFails).size());
+    std::string blocks;  // what blocks the straight line, a hint to what blocks the way
+    if (least) {
+      for (const auto& v : least->evaluation.safety.violations) {
+        blocks += (blocks.empty() ? "" : "; ") + v.message;
+      }
     }
-    return "no feasible path: no path reached the target" + in + ": " + advice +
-           (line.empty() ? "" : "; " + line);
+    const std::string line =
+        !straight_line_reported ? ""
+        : blocks.empty()        ? "; the straight start-target line is reported instead"
+                                : "; the straight start-target line is reported instead; it fails: " +
+                               blocks;
+    return "no feasible path: no path reached the target" + in + ": " + advice + line;
   }
   return "no feasible path" + in +
          "; the least infeasible one is reported: " + first_infeasibility(least->evaluation);
@@ -83,6 +85,7 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
 
   SeedRequest seeding = request.seeding;
   seeding.threads = request.threads;
+  seeding.control = request.control;
   const double seed_share = refiner ? request.seed_time_share : 1.0;
   seeding.budget.seconds = tighter(seeding.budget.seconds, request.time_limit * seed_share);
   try {
@@ -96,18 +99,30 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
   out.seed_stage.seconds = seconds_since(started);
   out.candidates = out.seeding.candidates;
   if (!out.found() && out.seeding.best_infeasible.empty()) {
-    // Nothing reached the target: the straight line stands in as the least infeasible path, so
-    // that the report, the figures and the message show what blocks the way.
-    out.seeding.best_infeasible.push_back(straight_line_candidate(problem));
+    // Nothing reached the target: the straight line stands in. Feasible (and the seeder did not
+    // fail), it is the seed, said in the seed stage's message; otherwise it is reported as the
+    // least infeasible path, so that the report, the figures and the message show what blocks
+    // the way.
+    Candidate line = straight_line_candidate(problem);
     out.straight_line_reported = true;
-    for (const auto& v : out.seeding.best_infeasible.front().evaluation.safety.violations) {
-      out.straight_line_hint +=
-          (out.straight_line_hint.empty() ? kStraightLineFails : "; ") + v.message;
+    if (line.evaluation.feasible && out.seed_stage.status == "ok") {
+      out.seed_stage.message = "the seeder found no path in " +
+                               std::to_string(out.seeding.iterations) +
+                               " iteration(s); the straight start-target line is feasible and "
+                               "stands as the seed";
+      out.seeding.candidates.push_back(std::move(line));
+      out.candidates = out.seeding.candidates;
+    } else {
+      out.seeding.best_infeasible.push_back(std::move(line));
     }
   }
 
-  if (refiner && out.found()) {
+  if (refiner && out.found() && stop_requested(request.control)) {
+    out.refine_stage.status = "skipped";
+    out.refine_stage.message = "the run was interrupted";
+  } else if (refiner && out.found()) {
     RefineBudget budget = request.refine_budget;
+    budget.control = request.control;
     double left = request.time_limit > 0 ? request.time_limit - seconds_since(started) : 0;
     if (request.time_limit > 0 && left <= 0) {
       out.refine_stage.status = "skipped";
@@ -119,12 +134,14 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
           request.shortcut_evaluations.value_or(refiner->default_shortcut_evaluations());
       if (shortcut_evaluations > 0) {
         // A tenth of the time left at most, shared as the refinement's is.
-        const std::size_t rounds = (n + threads - 1) / threads;
+        const std::size_t shortcut_threads = worker_count(request.threads, n);
+        const std::size_t rounds = (n + shortcut_threads - 1) / shortcut_threads;
         const double each = request.time_limit > 0 ? 0.1 * left / static_cast<double>(rounds) : 0;
+        report_stage(request.control, "shortcut", 0, n, out.candidates.front().evaluation.total);
         const auto shortcut_started = std::chrono::steady_clock::now();
         try {
           out.shortcut = shortcut_candidates(problem, out.candidates, shortcut_evaluations, each,
-                                             request.threads);
+                                             request.threads, request.control);
           out.candidates = out.shortcut->candidates;
           rank_candidates(out.candidates);
         } catch (const InputError&) {
@@ -160,6 +177,7 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
     out.refine_stage.status = "skipped";
     out.refine_stage.message = "no feasible seed to refine";
   }
+  out.interrupted = stop_requested(request.control);
   out.seconds = seconds_since(started);
   return out;
 }

@@ -25,6 +25,10 @@ struct PlanRequest {
   // Threads of the seeding (SeedRequest::threads) and candidates refined at once (0: one per
   // core; at most 256). The result does not depend on it (Refiner::refine).
   std::size_t threads = 0;
+  // Optional: the caller's stop request and progress (run_control.hpp). A stop ends the stage
+  // that runs at its next check; the stages after it are skipped; the best path so far is the
+  // result, with PlanResult::interrupted set.
+  RunControl* control = nullptr;
 };
 
 // How one stage ended: "ok", "skipped" (for example no time left) or "failed" (it threw; the
@@ -36,19 +40,18 @@ struct StageOutcome {
 };
 
 struct PlanResult {
-  // As the seeder returned it (candidates before refining); when it had no path at all (none
-  // reached the target, or it failed), best_infeasible holds the straight start-target line,
-  // scored exactly, and straight_line_reported is set.
+  // As the seeder returned it (candidates before refining); when no path of its reached the
+  // target, the straight start-target line, scored exactly, stands in (straight_line_reported):
+  // as the one seed candidate when it is feasible (seed_stage.message says so), otherwise in
+  // best_infeasible.
   SeedResult seeding;
   std::optional<ShortcutStage> shortcut;   // when the shortcut ran (the refiner's starting points)
   std::optional<RefineResult> refinement;  // when a refiner ran
   StageOutcome seed_stage, shortcut_stage, refine_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first
   double seconds = 0;                 // the whole plan
-  // When no path reached the target at all: why the straight start-target line fails, as a
-  // hint to what blocks the way (empty otherwise).
-  std::string straight_line_hint;
   bool straight_line_reported = false;
+  bool interrupted = false;  // a stop request ended the plan early (PlanRequest::control)
   bool found() const { return !candidates.empty(); }
   // "no feasible path..." and why, in one sentence (empty when found()): when nothing reached
   // the target, the seeder's advice on what to change (SeedResult::advice) and what blocks the

@@ -65,7 +65,11 @@ std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
     const Candidate& best = r.candidates.front();
     const Evaluation& e = best.evaluation;
     char origin[200];
-    if (!r.refinement) {
+    if (r.straight_line_reported) {
+      std::snprintf(origin, sizeof origin,
+                    "the seeder found no path: the straight start-target line is the seed%s",
+                    r.refinement ? ", refined" : "");
+    } else if (!r.refinement) {
       std::snprintf(origin, sizeof origin, "found at iteration %zu of %zu", best.iteration,
                     r.seeding.iterations);
     } else {
@@ -89,6 +93,7 @@ std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
                   labels.scenario.c_str(), seed, r.failure_reason().c_str(), r.seconds);
   }
   std::string text = line;
+  if (r.interrupted) text += "interrupted: the best path so far is the result\n";
   if (r.refine_stage.status != "ok") {
     text += "refinement " + r.refine_stage.status + ": " + r.refine_stage.message + "\n";
   }
