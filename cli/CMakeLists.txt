@@ -1,7 +1,8 @@
 # The `sprout` command: argument parsing and output only; the algorithms live in the libraries.
 file(GLOB SPROUT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sprout ${SPROUT_CLI_SOURCES})
-target_link_libraries(sprout PRIVATE sprout::sprout CLI11::CLI11 sprout_warnings)
+find_package(Threads REQUIRED)  # run_watch.cpp: the work runs on a thread of its own
+target_link_libraries(sprout PRIVATE sprout::sprout CLI11::CLI11 Threads::Threads sprout_warnings)
 # `sprout pareto` (pagmo_loader.hpp), pagmo:* seeders (through the library). Shared: loaded on
 # first use, not linked.
 if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)

@@ -1,6 +1,5 @@
 // `sprout bench [SCENARIO...] --seeders a,b,c --runs R --iterations N --out DIR`: every seeder on
 // every scenario for R seeds under one budget; the Table 5 layout on stdout, everything in DIR.
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -12,6 +11,7 @@
 #include "library_words.hpp"
 #include "output.hpp"
 #include "plugin_options.hpp"
+#include "run_watch.hpp"
 #include "scene_output.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/bench/bench_report.hpp"
@@ -133,17 +133,10 @@ int run(const BenchOptions& o) {
     if (ec) throw InputError("--out", "cannot create folder '" + out + "': " + ec.message());
   }
 
-  const auto started = std::chrono::steady_clock::now();
-  auto progress = [&](const std::string& scenario, const std::string& seeder, std::size_t r,
-                      std::size_t n) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (elapsed >= 2.0) {
-      summary_stream(o.common) << "bench: " << scenario << " / " << seeder << " run " << r + 1
-                               << " of " << n << " (" << static_cast<int>(elapsed) << " s)\n";
-    }
-  };
-  const BenchResult result = run_bench(config, registry, options, progress);
+  RunWatch watch(o.common);
+  config.control = &watch.control();
+  BenchResult result;
+  watch.run([&] { result = run_bench(config, registry, options, nullptr); });
 
   const std::string table = bench_markdown(result);
   if (!o.html.empty()) {
@@ -169,7 +162,7 @@ int run(const BenchOptions& o) {
     summary_stream(o.common) << "bench: wrote summary.md, runs.csv, bench.json and figures to "
                              << out << "\n";
   }
-  return 0;
+  return watch.exit_code(0);
 }
 
 }  // namespace

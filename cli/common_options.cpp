@@ -13,6 +13,9 @@ void add_common_options(CLI::App& command, CommonOptions& o, const CommonOptionH
   group->add_flag("--json", o.json, help.json);
   group->add_option("--out", o.out, help.out);
   add_plugin_option(*group, o.plugins);
+  group->add_flag("--progress", o.progress,
+                  "Show progress on stderr even when it is not a terminal (runs over 1 s show it "
+                  "on a terminal anyway)");
 }
 
 std::ostream& summary_stream(const CommonOptions& o) {

@@ -1,12 +1,14 @@
 #pragma once
 // The options every command takes, defined once so that they are spelled, parsed and documented
-// alike (docs/cli.md, "Common options"): --quiet, --json, --out and --plugin. Each command says
+// alike (docs/cli.md, "Common options"): --quiet, --json, --out, --plugin and --progress. Each
+// command says
 // what its --out names (a file, or a folder for bench and pareto) and what its JSON is; the
 // meaning of each option is the same everywhere:
 //   --quiet  no summary or progress on stderr (errors are still printed);
 //   --json   the command's result as JSON on stdout (also when --out writes a file);
 //   --out    where the result goes ("-" is stdout for a file);
-//   --plugin shared libraries that add cost terms and seeders (plugin_options.hpp).
+//   --plugin shared libraries that add cost terms and seeders (plugin_options.hpp);
+//   --progress a progress line on stderr even when it is not a terminal (run_watch.hpp).
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -19,6 +21,7 @@ struct CommonOptions {
   bool json = false;
   std::string out;
   std::vector<std::string> plugins;
+  bool progress = false;
 
   // --out names a file (not stdout).
   bool out_is_file() const { return !out.empty() && out != "-"; }

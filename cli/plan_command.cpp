@@ -9,6 +9,7 @@
 #include "output.hpp"
 #include "path_exports.hpp"
 #include "plugin_options.hpp"
+#include "run_watch.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
 #include "scene_output.hpp"
@@ -62,7 +63,10 @@ int run_plan(const PlanOptions& o) {
   check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
   const Problem problem{make_objective(scenario, overrides), plan.spline};
-  const PlanResult result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request);
+  RunWatch watch(o.common);
+  plan.request.control = &watch.control();
+  PlanResult result;
+  watch.run([&] { result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request); });
 
   const PlanLabels labels = plan_labels(setup, plan, scenario->name);
   nlohmann::json report = plan_report_json(result, labels, *problem.objective);
@@ -89,7 +93,7 @@ int run_plan(const PlanOptions& o) {
   if (o.common.json_on_stdout()) std::cout << json_text;
   summary_stream(o.common) << plan_summary_text(result, labels);
   if (mission) summary_stream(o.common) << mission_summary_line(*mission);
-  return result.found() ? 0 : 1;
+  return watch.exit_code(result.found() ? 0 : 1);
 }
 
 }  // namespace

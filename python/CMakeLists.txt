@@ -17,7 +17,8 @@ file(GLOB SPROUT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 pybind11_add_module(sprout_python MODULE NO_EXTRAS ${SPROUT_PYTHON_SOURCES})
 set_target_properties(sprout_python PROPERTIES OUTPUT_NAME sprout
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(sprout_python PRIVATE sprout::sprout sprout_warnings)
+find_package(Threads REQUIRED)  # plan_binding.cpp: the plan runs on a thread of its own
+target_link_libraries(sprout_python PRIVATE sprout::sprout Threads::Threads sprout_warnings)
 # pagmo:* seeders (sprout/extension/pagmo_module.hpp): loaded by a shared build, linked by a static.
 if(TARGET sprout::pagmo AND BUILD_SHARED_LIBS)
   add_dependencies(sprout_python sprout_pagmo)

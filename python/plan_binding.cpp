@@ -2,12 +2,18 @@
 // the library's report), the seeder and refiner names, and load_plugin.
 #include <pybind11/stl.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
+#include "sprout/base/run_control.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/plugins/offered_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
@@ -41,6 +47,80 @@ SeederRegistry seeder_registry(const std::string& seeder) {
   return offered_seeders(module_plugins(), {seeder});
 }
 
+py::dict progress_dict(const Progress& p, double elapsed) {
+  return py::dict(py::arg("stage") = p.stage, py::arg("step") = p.step, py::arg("steps") = p.steps,
+                  py::arg("best") = p.best, py::arg("elapsed") = elapsed);
+}
+
+// Runs the plan on a thread of its own while this one, holding the GIL between waits of 0.1 s,
+// runs Python's signal handlers (so that Ctrl-C's KeyboardInterrupt asks the plan to stop) and
+// calls `progress` with the latest news. A KeyboardInterrupt, from the signal or raised by the
+// callback, ends the plan early and the best path so far is returned (marked interrupted); any
+// other exception the callback raises stops the plan too and is raised once it has ended.
+PlanResult watched_plan(const Problem& problem, const PlanAssembly& built,
+                        const std::optional<py::function>& progress) {
+  RunControl control;
+  PlanRequest request = built.request;
+  request.control = &control;
+  PlanResult result;
+  std::exception_ptr plan_error;
+  std::optional<py::error_already_set> callback_error;
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  const auto started = std::chrono::steady_clock::now();
+  std::size_t reports_seen = 0;
+  const auto call_progress = [&] {
+    std::size_t reports = 0;
+    const Progress p = control.latest(&reports);
+    if (!progress || reports == reports_seen || callback_error) return;
+    reports_seen = reports;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    try {
+      (*progress)(progress_dict(p, elapsed));
+    } catch (py::error_already_set& e) {
+      control.request_stop();
+      if (!e.matches(PyExc_KeyboardInterrupt)) callback_error.emplace(std::move(e));
+    }
+  };
+  std::thread worker([&] {
+    try {
+      result = plan_path(problem, *built.seeder, built.refiner.get(), request);
+    } catch (...) {
+      plan_error = std::current_exception();
+    }
+    const std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+    finished.notify_one();
+  });
+  for (;;) {
+    bool ended = false;
+    {
+      py::gil_scoped_release release;  // the plan touches no Python object
+      std::unique_lock<std::mutex> lock(mutex);
+      ended = finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; });
+    }
+    if (ended) break;
+    if (PyErr_CheckSignals() != 0) {  // a handler raised, e.g. KeyboardInterrupt for Ctrl-C
+      control.request_stop();
+      if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
+        PyErr_Clear();
+      } else if (!callback_error) {
+        callback_error.emplace();  // takes the raised exception
+      } else {
+        PyErr_Clear();
+      }
+    }
+    call_progress();
+  }
+  worker.join();
+  call_progress();  // the last news
+  if (plan_error) std::rethrow_exception(plan_error);
+  if (callback_error) throw std::move(*callback_error);
+  return result;
+}
+
 }  // namespace
 
 std::shared_ptr<Objective> objective_of(const py::object& problem) {
@@ -58,7 +138,8 @@ std::shared_ptr<Objective> objective_of(const py::object& problem) {
 namespace {
 
 py::object plan(const py::object& problem, PlanSetup setup, const std::optional<py::dict>& options,
-                const std::optional<py::dict>& refine_options, const std::string& html) {
+                const std::optional<py::dict>& refine_options, const std::string& html,
+                const std::optional<py::function>& progress) {
   add_settings(setup, OptionSetting::Target::seeder, options);
   add_settings(setup, OptionSetting::Target::refiner, refine_options);
   in_python_words([&] { setup.validate(); });
@@ -67,12 +148,7 @@ py::object plan(const py::object& problem, PlanSetup setup, const std::optional<
       [&] { return build_plan(setup, seeder_registry(setup.seeder), builtin_refiner_registry()); });
 
   const Problem p{objective_of(problem), built.spline};
-  PlanResult result;
-  {
-    // Planning takes seconds and touches no Python object: other Python threads may run.
-    py::gil_scoped_release release;
-    result = plan_path(p, *built.seeder, built.refiner.get(), built.request);
-  }
+  const PlanResult result = watched_plan(p, built, progress);
   const PlanLabels labels = plan_labels(setup, built, p.scenario().name);
   if (!html.empty()) write_plan_scene(html, *p.objective, result, plan_method(labels));
   return to_python(plan_report_json(result, labels, *p.objective));
@@ -94,7 +170,7 @@ void bind_plan(py::module_& m) {
          std::size_t refine_evaluations, double refine_time_limit,
          std::optional<std::size_t> shortcut_evaluations, const std::optional<py::dict>& options,
          const std::optional<py::dict>& refine_options, std::size_t threads,
-         const std::string& html) {
+         const std::string& html, const std::optional<py::function>& progress) {
         PlanSetup setup;
         setup.seeder = seeder;
         setup.refiner = refiner;
@@ -109,7 +185,7 @@ void bind_plan(py::module_& m) {
         setup.refine_time_limit = refine_time_limit;
         setup.shortcut_evaluations = shortcut_evaluations;
         setup.threads = threads;
-        return plan(problem, std::move(setup), options, refine_options, html);
+        return plan(problem, std::move(setup), options, refine_options, html, progress);
       },
       py::arg("problem"), py::arg("seeder") = "mspgpp", py::arg("refiner") = "nlopt",
       py::arg("seed") = 1, py::arg("iterations") = 200, py::arg("evaluations") = 0,
@@ -117,12 +193,15 @@ void bind_plan(py::module_& m) {
       py::arg("time_limit") = 0.0, py::arg("refine_evaluations") = 2000,
       py::arg("refine_time_limit") = 0.0, py::arg("shortcut_evaluations") = py::none(),
       py::arg("options") = py::none(), py::arg("refine_options") = py::none(),
-      py::arg("threads") = 0, py::arg("html") = "",
+      py::arg("threads") = 0, py::arg("html") = "", py::arg("progress") = py::none(),
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
       "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
       "threads: threads of the seeding and candidates refined at once (0: one per core); the "
       "result is the same for any. html: also write the 3-D page of the plan to this file (as "
-      "`sprout plan --html`)");
+      "`sprout plan --html`). progress: called about ten times a second with a dict (stage, step, "
+      "steps, best, elapsed) while the plan runs. Ctrl-C (KeyboardInterrupt) stops the plan "
+      "within a fraction of a second and returns the best path so far, with "
+      "result['interrupted'] True");
   m.def(
       "seeders", [] { return seeder_registry().names(); },
       "The seeder names plan() takes (the built-in ones, pagmo's where built, then those of "

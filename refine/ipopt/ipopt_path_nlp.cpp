@@ -200,6 +200,11 @@ bool PathNlp::should_stop() {
     stop_message_ = "the evaluation budget (" + std::to_string(limits_.evaluations) + ") is spent";
     return true;
   }
+  if (stop_requested(limits_.control)) {
+    stop_reason_ = StopReason::interrupted;
+    stop_message_ = "the run was interrupted";
+    return true;
+  }
   if (limits_.seconds > 0) {
     const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - limits_.started;
     if (spent.count() >= limits_.seconds) {

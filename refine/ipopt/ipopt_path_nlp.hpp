@@ -15,18 +15,20 @@
 #include "ipopt/ipopt_formulation.hpp"
 #include "ipopt/ipopt_include.hpp"
 #include "ipopt/ipopt_jacobian.hpp"
+#include "sprout/base/run_control.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
 
 namespace sprout::ipopt {
 
 // Why intermediate_callback ended the run.
-enum class StopReason { none, evaluations, time, stalled };
+enum class StopReason { none, evaluations, time, interrupted, stalled };
 
 struct RunLimits {
   std::size_t evaluations = 0;  // eval_f calls; 0: no limit
   double seconds = 0;           // wall time from `started`; 0: no limit
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  const RunControl* control = nullptr;  // a stop request ends the run as the time limit does
   // Stop once the best feasible surrogate value has not fallen by more than stall_tolerance
   // (relative) in stall_iterations iterations; 0: never. Until it is below stall_target (the
   // seed's exact Z: a refinement above it is refused anyway) the patience is

@@ -42,6 +42,7 @@ RefineProposal IpoptRefiner::propose(const Problem& problem, const Candidate& se
   settings.max_iter = budget.iterations > 0 ? budget.iterations : 3000;
   settings.max_evaluations = budget.evaluations;
   settings.max_seconds = budget.seconds;
+  settings.control = budget.control;
   settings.stall_iterations = options_.stall_iterations;
   settings.seed_z = seed.evaluation.total;
   const SolveOutcome outcome =

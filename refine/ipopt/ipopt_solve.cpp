@@ -45,7 +45,9 @@ void read_run(const PathNlp& nlp, Ipopt::ApplicationReturnStatus app_status, Sol
   out.final_x = nlp.final_x();
   out.best_feasible = nlp.best_feasible_x();
   if (nlp.stop_reason() != StopReason::none) {
-    out.status = nlp.stop_reason() == StopReason::stalled ? "stalled" : "stopped_by_callback";
+    out.status = nlp.stop_reason() == StopReason::stalled       ? "stalled"
+                 : nlp.stop_reason() == StopReason::interrupted ? "interrupted"
+                                                                : "stopped_by_callback";
     out.message = "Ipopt stopped: " + nlp.stop_message();
     return;
   }
@@ -63,6 +65,7 @@ SolveOutcome solve(const FlatObjective& objective, const PathConstraints& constr
   RunLimits limits;
   limits.evaluations = settings.max_evaluations;
   limits.seconds = settings.max_seconds;
+  limits.control = settings.control;
   limits.started = std::chrono::steady_clock::now();
   limits.stall_iterations = settings.stall_iterations;
   limits.stall_target = settings.seed_z;

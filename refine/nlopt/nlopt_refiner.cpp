@@ -127,6 +127,7 @@ class NloptRefiner final : public Refiner {
       nlopt_detail::NloptSettings settings = settings_;
       settings.max_objective_calls = objective_call_cap(budget);
       settings.seconds = budget.seconds;
+      settings.control = budget.control;
       const nlopt_detail::NloptOutcome out = nlopt_detail::run_nlopt(settings, std::move(task));
       proposal.status = out.status;
       proposal.iterations = proposal.evaluations = out.objective_calls;

@@ -18,7 +18,7 @@ bool all_finite(const double* v, std::size_t count) {
 }
 
 // Why we stopped NLopt ourselves (NLopt then only says "forced stop").
-enum class OwnStop { none, max_calls, max_time, non_finite, exception };
+enum class OwnStop { none, max_calls, max_time, interrupted, non_finite, exception };
 
 // What the callbacks share. Every callback catches everything: an exception that leaves a
 // callback reaches the caller of optimize() only as a bare "nlopt failure".
@@ -31,6 +31,7 @@ class CallbackState {
         rows_(task.rows),
         max_calls_(settings.max_objective_calls),
         seconds_(settings.seconds),
+        control_(settings.control),
         started_(Clock::now()) {}
 
   // HUGE_VAL on a stop, so that no algorithm takes the unevaluated point for its best.
@@ -112,6 +113,10 @@ class CallbackState {
     }
   }
   bool over_time() {
+    if (stop_requested(control_)) {
+      stop(OwnStop::interrupted, "the run was interrupted");
+      return true;
+    }
     if (seconds_ <= 0) return false;
     if (std::chrono::duration<double>(Clock::now() - started_).count() < seconds_) return false;
     stop(OwnStop::max_time, "the time budget ran out");
@@ -186,6 +191,7 @@ class CallbackState {
   std::vector<double> all_values_, all_jacobian_;
   std::size_t max_calls_;
   double seconds_;
+  const RunControl* control_;
   Clock::time_point started_;
   std::size_t objective_calls_ = 0, constraint_calls_ = 0;
   OwnStop own_stop_ = OwnStop::none;
@@ -293,6 +299,9 @@ NloptOutcome run_nlopt(const NloptSettings& settings, NloptTask task) {
       break;
     case OwnStop::max_time:
       out.status = "maxtime";
+      break;
+    case OwnStop::interrupted:
+      out.status = "interrupted";
       break;
     case OwnStop::non_finite:
     case OwnStop::exception:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "nlopt/nlopt_problem.hpp"
+#include "sprout/base/run_control.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
 
@@ -25,6 +26,7 @@ struct NloptSettings {
   double initial_step = 0;              // m; 0 leaves NLopt's default (derivative-free algorithms)
   std::size_t max_objective_calls = 0;  // 0: no limit
   double seconds = 0;                   // 0: no limit
+  const RunControl* control = nullptr;  // a stop request ends the run as the time limit does
   // MMA/CCSAQ's tolerance on their inner dual problem; 0 leaves NLopt's 1e-14, which can take
   // seconds per iteration with a few hundred constraints.
   double dual_ftol_rel = 0;

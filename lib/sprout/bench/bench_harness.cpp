@@ -67,20 +67,34 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
   for (std::size_t k = 0; k < config.seeders.size(); ++k) {
     seeders.push_back(registry.create(config.seeders[k], options.at(k)));
   }
+  const std::size_t all_runs = config.scenarios.size() * seeders.size() * config.runs;
+  std::size_t plans_made = 0;  // for the progress report
   for (const auto& scenario : config.scenarios) {
+    if (result.interrupted) break;
     const Problem problem{
         config.objective ? config.objective(scenario) : std::make_shared<const Objective>(scenario),
         config.spline};
-    for (std::size_t k = 0; k < seeders.size(); ++k) {
+    for (std::size_t k = 0; k < seeders.size() && !result.interrupted; ++k) {
       const std::size_t first = result.runs.size();
       std::vector<BenchRun> refined_runs;
+      std::size_t made = 0;
       for (std::size_t r = 0; r < config.runs; ++r) {
+        if (stop_requested(config.control)) {
+          result.interrupted = true;
+          break;
+        }
         if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
         const std::uint64_t seed = config.first_seed + r;
+        if (config.control) {
+          config.control->report_task(scenario->name + " / " + config.seeders[k] + " seed " +
+                                          std::to_string(seed),
+                                      plans_made, all_runs);
+        }
         PlanRequest request;
         request.seeding = SeedRequest{seed, config.budget, config.candidates, config.threads};
         request.refine_budget = config.refine_budget;
         request.threads = config.threads;
+        request.control = config.control;
         // One plan per run, as `sprout plan` makes it: the unrefined row is its seeding, the
         // refined row its result, so both rows share one seeding.
         const PlanResult plan = plan_path(problem, *seeders[k], config.refiner.get(), request);
@@ -126,12 +140,15 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
           refined_runs.push_back(std::move(refined));
         }
         result.runs.push_back(std::move(run));
+        ++made;
+        ++plans_made;
       }
-      result.summaries.push_back(summarise(result.runs, first, config.runs));
+      if (made == 0) break;
+      result.summaries.push_back(summarise(result.runs, first, made));
       if (!refined_runs.empty()) {
         const std::size_t refined_first = result.runs.size();
         for (auto& run : refined_runs) result.runs.push_back(std::move(run));
-        result.summaries.push_back(summarise(result.runs, refined_first, config.runs));
+        result.summaries.push_back(summarise(result.runs, refined_first, made));
       }
     }
   }

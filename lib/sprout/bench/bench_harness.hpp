@@ -32,6 +32,9 @@ struct BenchConfig {
   // The objective of each scenario (for example with a plugin's cost terms); when empty, the
   // paper's: Z1..Z4 with the scenario's weights.
   std::function<std::shared_ptr<const Objective>(std::shared_ptr<const Scenario>)> objective;
+  // Optional: each run is reported to it as a task ("mspgpp seed 3", run i of all) and plans
+  // under it; a stop request ends the bench after the run in progress (BenchResult::interrupted).
+  RunControl* control = nullptr;
 };
 
 struct BenchRun {
@@ -65,6 +68,9 @@ struct BenchSummary {
 struct BenchResult {
   std::vector<BenchRun> runs;
   std::vector<BenchSummary> summaries;  // scenario-major, in the order of the config
+  // A stop request ended the bench early: the runs made so far are all there is, and the
+  // summaries count them (BenchSummary::runs); the configurations not reached are absent.
+  bool interrupted = false;
 };
 
 // progress(scenario, seeder, run index, run count) is called before each run.

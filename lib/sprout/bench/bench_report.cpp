@@ -30,6 +30,9 @@ std::vector<std::string> scenario_names(const BenchResult& r) {
 
 std::string bench_markdown(const BenchResult& r) {
   std::ostringstream out;
+  if (r.interrupted) {
+    out << "Interrupted: the table holds the runs made before the stop request.\n\n";
+  }
   for (const auto& name : scenario_names(r)) {
     const BenchSummary* first = nullptr;
     for (const auto& s : r.summaries) {
@@ -115,7 +118,7 @@ nlohmann::json bench_json(const BenchResult& r) {
                          {"median_evaluations", s.median_evaluations},
                          {"median_history", history}});
   }
-  return {{"summaries", summaries}, {"runs", runs}};
+  return {{"summaries", summaries}, {"runs", runs}, {"interrupted", r.interrupted}};
 }
 
 std::string bench_convergence_svg(const BenchResult& r, const std::string& scenario) {

@@ -22,13 +22,14 @@ Waypoints straightened(const Waypoints& controls, std::size_t i, std::size_t j) 
 }  // namespace
 
 ShortcutResult shortcut_control_points(const Problem& problem, const Candidate& seed,
-                                       std::size_t max_evaluations, double seconds) {
+                                       std::size_t max_evaluations, double seconds,
+                                       const RunControl* control) {
   ShortcutResult out{seed, 0, 0};
   const std::size_t m = seed.control_points.size();
   if (!seed.evaluation.feasible || m < 3) return out;
   const auto started = std::chrono::steady_clock::now();
   const auto out_of_budget = [&] {
-    if (out.evaluations >= max_evaluations) return true;
+    if (out.evaluations >= max_evaluations || stop_requested(control)) return true;
     return seconds > 0 &&
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >=
                seconds;
@@ -66,10 +67,11 @@ ShortcutResult shortcut_control_points(const Problem& problem, const Candidate& 
 
 ShortcutStage shortcut_candidates(const Problem& problem, const std::vector<Candidate>& seeds,
                                   std::size_t max_evaluations_each, double seconds_each,
-                                  std::size_t threads) {
+                                  std::size_t threads, const RunControl* control) {
   std::vector<ShortcutResult> each(seeds.size());  // written by index: no two threads share one
   parallel_for(seeds.size(), worker_count(threads, seeds.size()), [&](std::size_t i) {
-    each[i] = shortcut_control_points(problem, seeds[i], max_evaluations_each, seconds_each);
+    each[i] =
+        shortcut_control_points(problem, seeds[i], max_evaluations_each, seconds_each, control);
   });
   ShortcutStage out;
   for (auto& r : each) {

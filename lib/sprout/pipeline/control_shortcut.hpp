@@ -24,9 +24,11 @@ struct ShortcutResult {
 // evenly spaced, and the change is kept when the path stays feasible and its exact Z drops.
 // Passes repeat until one keeps nothing, `max_evaluations` exact evaluations are spent, or
 // `seconds` (0: no limit) have passed. The start and the target never move; an infeasible seed
-// is returned unchanged. Deterministic: the same seed gives the same shortcut.
+// is returned unchanged. Deterministic: the same seed gives the same shortcut. A stop request
+// on `control` ends it as a spent budget does.
 ShortcutResult shortcut_control_points(const Problem& problem, const Candidate& seed,
-                                       std::size_t max_evaluations, double seconds = 0);
+                                       std::size_t max_evaluations, double seconds = 0,
+                                       const RunControl* control = nullptr);
 
 // The shortcut of every candidate, `threads` at once (0: one per core), each within its own
 // budget; the result does not depend on `threads`.
@@ -37,6 +39,6 @@ struct ShortcutStage {
 };
 ShortcutStage shortcut_candidates(const Problem& problem, const std::vector<Candidate>& seeds,
                                   std::size_t max_evaluations_each, double seconds_each,
-                                  std::size_t threads);
+                                  std::size_t threads, const RunControl* control = nullptr);
 
 }  // namespace sprout

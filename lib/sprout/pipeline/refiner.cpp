@@ -1,6 +1,9 @@
 #include "sprout/pipeline/refiner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <mutex>
 
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/parallel_for.hpp"
@@ -19,7 +22,12 @@ void refine_slot(const Refiner& refiner, const Problem& problem, const Candidate
   const auto started = Clock::now();
   RefineProposal proposal;
   try {
-    proposal = refiner.propose(problem, seed, budget);
+    if (stop_requested(budget.control)) {
+      proposal.status = "interrupted";
+      proposal.message = "not refined: the run was interrupted";
+    } else {
+      proposal = refiner.propose(problem, seed, budget);
+    }
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -48,8 +56,16 @@ RefineResult Refiner::refine(const Problem& problem, const std::vector<Candidate
   // order does not depend on which thread finished first.
   result.candidates.resize(n);
   result.reports.resize(n);
+  std::mutex progress_mutex;  // the count of finished candidates and their best Z
+  std::size_t finished = 0;
+  double best = std::numeric_limits<double>::infinity();
   parallel_for(n, refine_threads(*this, threads, n), [&](std::size_t i) {
     refine_slot(*this, problem, candidates[i], budget, result.candidates[i], result.reports[i]);
+    if (budget.control) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      best = std::min(best, result.candidates[i].evaluation.total);
+      budget.control->report_stage("refine", ++finished, n, best);
+    }
   });
   rank_candidates(result.candidates);
   result.seconds = std::chrono::duration<double>(Clock::now() - started).count();

@@ -19,6 +19,10 @@ struct RefineBudget {
   std::size_t evaluations = 2000;  // objective (and constraint) evaluations
   std::size_t iterations = 0;
   double seconds = 0;
+  // Optional: a stop request ends the solve at its next check, as a spent time budget does, and
+  // candidates not yet started keep their seeds; each finished candidate is reported to it
+  // (stage "refine").
+  RunControl* control = nullptr;
 };
 
 // One point a solver offers for a candidate.

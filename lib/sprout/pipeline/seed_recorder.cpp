@@ -58,6 +58,10 @@ bool SeedRecorder::may_continue() {
     stop_reason_ = "time";
     return false;
   }
+  if (stop_requested(request_.control)) {
+    stop_reason_ = "interrupted";
+    return false;
+  }
   return true;
 }
 
@@ -69,6 +73,7 @@ std::size_t SeedRecorder::iterations_left() const {
 void SeedRecorder::end_iteration() {
   ++iterations_;
   history_.push_back(best());
+  report_stage(request_.control, "seed", iterations_, request_.budget.iterations, best());
 }
 
 double SeedRecorder::best() const {

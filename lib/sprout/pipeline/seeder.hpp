@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "sprout/base/run_control.hpp"
 #include "sprout/objective/objective.hpp"
 #include "sprout/pipeline/named_options.hpp"
 
@@ -41,6 +42,9 @@ struct SeedRequest {
   // Threads the seeder may use (0: one per core). The result never depends on it; a seeder that
   // has no independent work to share out runs on one.
   std::size_t threads = 1;
+  // Optional: a stop request ends the seeding at the next iteration, as a spent budget does
+  // (stop_reason "interrupted"); each iteration's end is reported to it (stage "seed").
+  RunControl* control = nullptr;
 };
 
 struct Candidate {
@@ -65,7 +69,7 @@ struct SeedResult {
   std::size_t evaluations = 0;  // exact evaluations of the objective
   double seconds = 0;
   std::size_t infeasible_offers = 0;  // candidates that scored infeasible by the exact model
-  std::string stop_reason;            // "iterations", "evaluations" or "time"
+  std::string stop_reason;  // "iterations", "evaluations", "time" or "interrupted"
   // The options left at their "derived from the scenario" value (0) and what the seeder derived
   // for this scenario, by option name (for the report: docs/algorithms.md, "Defaults that scale").
   std::vector<std::pair<std::string, double>> derived_options;

@@ -57,6 +57,9 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
   final_result.candidates = result.candidates;
   json out = seed_result_to_json(final_result);
   if (!result.found()) out["message"] = result.failure_reason();
+  // A stop request (Ctrl-C, SIGTERM, KeyboardInterrupt) ended the plan early: the path is the
+  // best so far, not what the budget would have given.
+  out["interrupted"] = result.interrupted;
   out["scenario"] = labels.scenario;
   out["seeder"] = labels.seeder;
   out["seed"] = labels.seed;
