@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "common_options.hpp"
@@ -34,18 +36,29 @@ struct EvalOptions {
   CommonOptions common;
 };
 
+// "feasible, Z = 1070.08" or "not feasible": the verdict the summary line and the figure's caption
+// begin with.
+std::string eval_verdict(const Evaluation& e) {
+  if (!e.feasible) return "not feasible";
+  char z[64];
+  std::snprintf(z, sizeof z, "%.2f", e.total);
+  return "feasible, Z = " + std::string(z);
+}
+
+// What follows the verdict: the first reason it is not feasible, and the weighted terms.
+std::vector<std::string> eval_details(const Evaluation& e) {
+  std::vector<std::string> lines;
+  if (!e.feasible) lines.push_back("why: " + first_infeasibility(e));
+  lines.push_back("terms: " + weighted_terms_text(e));
+  return lines;
+}
+
 // "eval on 'paper' (100 waypoints): feasible, Z = 1070.08 (length ...)" or why it is not.
 std::string eval_summary_line(const std::string& scenario, const std::string& waypoints,
                               const Evaluation& e) {
-  std::string line = "eval on '" + scenario + "' (" + waypoints + "): ";
-  if (e.feasible) {
-    char z[64];
-    std::snprintf(z, sizeof z, "%.2f", e.total);
-    line += "feasible, Z = " + std::string(z) + " (" + weighted_terms_text(e) + ")";
-  } else {
-    line += "not feasible: " + first_infeasibility(e) + " (" + weighted_terms_text(e) + ")";
-  }
-  return line + "\n";
+  std::string line = "eval on '" + scenario + "' (" + waypoints + "): " + eval_verdict(e);
+  if (!e.feasible) line += ": " + first_infeasibility(e);
+  return line + " (" + weighted_terms_text(e) + ")\n";
 }
 
 int run_eval(const EvalOptions& given) {
@@ -96,6 +109,9 @@ int run_eval(const EvalOptions& given) {
     PlanFigureData figure;
     figure.title = "sprout eval: " + scenario->name;
     figure.path = path;
+    // No history, so no convergence panel: the verdict under the title, the details beside.
+    figure.caption = eval_verdict(evaluation);
+    figure.details = eval_details(evaluation);
     files.push_back({"--svg", o.svg, plan_figure_svg(*scenario, figure)});
   }
   if (!o.html.empty()) {

@@ -41,8 +41,8 @@ void check_structure(const std::string& svg, const Scenario& scenario, const Pla
   CHECK(svg.find("</svg>") != std::string::npos);
   CHECK(no_non_finite(svg));
   CHECK(svg.size() < kSizeLimit);
-  CHECK(occurrences(svg, "class=\"threat-hard\"") == scenario.zones.size());
-  CHECK(occurrences(svg, "class=\"threat-danger\"") == scenario.zones.size());
+  CHECK(occurrences(svg, "class=\"threat-hard ") == scenario.zones.size());  // then its shape
+  CHECK(occurrences(svg, "class=\"threat-danger ") == scenario.zones.size());
   CHECK(points_of(svg, "path") == data.path.size());
   CHECK(points_of(svg, "path-profile") == data.path.size());
   CHECK(occurrences(svg, "class=\"start\"") == 1);
@@ -74,6 +74,7 @@ TEST_CASE("plan figure: the paper scenario with a refined MSPGPP path, its seed 
 }
 
 TEST_CASE("plan figure: a box without terrain or threats, two waypoints, no seed, no history") {
+  // No history (an evaluation's figure): no convergence panel at all.
   TempDir dir;
   const Scenario scenario = small_scenario();
   REQUIRE_FALSE(scenario.terrain);
@@ -84,7 +85,8 @@ TEST_CASE("plan figure: a box without terrain or threats, two waypoints, no seed
   const std::string svg = plan_figure_svg(scenario, data);
   check_structure(svg, scenario, data);
   CHECK(svg.find("bare &lt;box&gt; &amp; &quot;quotes&quot;") != std::string::npos);
-  CHECK(svg.find("no history") != std::string::npos);
+  CHECK(svg.find("convergence of the seeder") == std::string::npos);
+  CHECK(svg.find("no history") == std::string::npos);
   CHECK(svg.find("class=\"mark\"") == std::string::npos);
   CHECK(renders(dir, svg, "plan-bare"));
 }

@@ -55,8 +55,8 @@ TEST_CASE("svg: the top view shows the relief, one circle per threat radius, eve
       top_view_svg("paths & threats", *scenario, {straight, LabelledPath{"bent", bent, true}});
   CHECK(no_non_finite(svg));
   CHECK(svg.find("class=\"relief\"") != std::string::npos);
-  CHECK(occurrences(svg, "class=\"threat-hard\"") == scenario->zones.size());
-  CHECK(occurrences(svg, "class=\"threat-danger\"") == scenario->zones.size());
+  CHECK(occurrences(svg, "class=\"threat-hard ") == scenario->zones.size());
+  CHECK(occurrences(svg, "class=\"threat-danger ") == scenario->zones.size());
   CHECK(occurrences(svg, "class=\"path\"") == 2);
   CHECK(points_of(svg, "path") == 2);
   CHECK(svg.find("straight &lt;line&gt;") != std::string::npos);

@@ -1,10 +1,13 @@
 #include "sprout/figures/plan_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sprout/figures/svg_axes.hpp"
+#include "sprout/figures/svg_clearance.hpp"
 #include "sprout/figures/svg_convergence.hpp"
 #include "sprout/figures/svg_profile.hpp"
+#include "sprout/figures/svg_section.hpp"
 #include "sprout/figures/svg_style.hpp"
 #include "sprout/figures/svg_top_view.hpp"
 
@@ -17,8 +20,37 @@ constexpr double kFigureWidth = 1180, kFigureHeight = 960;
 constexpr double kMargin = 72;  // left of each plot: tick labels and the rotated axis title
 const svg::Box kMapArea{kMargin, 70, 640, 540};
 constexpr double kSideX = 800;  // the right column: legend, then convergence
-const svg::Box kConvergence{kSideX + 60, 392, kFigureWidth - kSideX - 60 - 24, 216};
+// The convergence panel ends level with the map; it starts lower when the legend is long.
+constexpr double kConvergenceTop = 392, kConvergenceMinHeight = 150;
+constexpr std::size_t kDetailColumns = 56;  // characters of 12 px text across the right column
 const svg::Box kProfile{kMargin, 690, kFigureWidth - kMargin - 24, 210};
+
+// True when the path crosses some threat's disk under or over the zone (the top view then draws
+// those stretches lighter and labels them).
+bool clears_some_disk(const Scenario& scenario, const Waypoints& path) {
+  if (path.empty()) return false;
+  const double step = std::max(1.0, svg::distances(path).back() / 800);
+  return !svg::clear_stretches(scenario.zones, svg::stations(path, step)).empty();
+}
+
+void draw_convergence_panel(svg::Writer& w, double top, const PlanFigureData& data,
+                            const std::string& path_colour, const std::string& seed_colour) {
+  using S = svg::LegendEntry::Symbol;
+  const double bottom = kMapArea.y + kMapArea.h - 2;
+  const double y = std::min(std::max(kConvergenceTop, top), bottom - kConvergenceMinHeight);
+  const svg::Box box{kSideX + 60, y, kFigureWidth - kSideX - 60 - 24, bottom - y};
+  // The panel's title, then its own legend, above the plot.
+  w.text(box.x, box.y - 52, "convergence of the seeder", "font-size=\"13\" font-weight=\"bold\"");
+  std::vector<svg::LegendEntry> z_legend{
+      {S::line, seed_colour, "Z of the seeder's first-ranked path"}};
+  if (std::isfinite(data.final_z)) {
+    z_legend.push_back(
+        {S::line, path_colour, "Z of the path: " + svg::tick_label(data.final_z), true});
+  }
+  svg::draw_legend(w, box.x, box.y - 44, z_legend);
+  const std::vector<svg::ConvergenceLine> lines{{&data.history, seed_colour}};
+  svg::draw_convergence(w, box, lines, {data.final_z, path_colour});
+}
 
 }  // namespace
 
@@ -26,11 +58,16 @@ std::string plan_figure_svg(const Scenario& scenario, const PlanFigureData& data
   using S = svg::LegendEntry::Symbol;
   svg::Writer w(kFigureWidth, kFigureHeight);
   w.text(kFigureWidth / 2, 30, data.title, "text-anchor=\"middle\" font-size=\"17\"");
+  if (!data.caption.empty()) {
+    w.text(kFigureWidth / 2, 50, data.caption,
+           "class=\"caption\" text-anchor=\"middle\" font-size=\"13\" fill=\"#333\"");
+  }
 
   // The final path in the first colour; the seed and the seeder's history in the second, so
   // that the convergence panel's line reads as the seed's.
   const std::string path_colour = svg::palette(0), seed_colour = svg::palette(1);
-  std::vector<svg::StyledPath> paths{{data.path_label, &data.path, path_colour, false, "path"}};
+  std::vector<svg::StyledPath> paths{
+      {data.path_label, &data.path, path_colour, false, "path", true}};
   if (data.seed) paths.push_back({data.seed_label, &*data.seed, seed_colour, true, "seed"});
 
   const svg::Box map = svg::top_view_box(scenario, kMapArea);
@@ -39,24 +76,23 @@ std::string plan_figure_svg(const Scenario& scenario, const PlanFigureData& data
 
   std::vector<svg::LegendEntry> legend;
   for (const auto& p : paths) legend.push_back({S::line, p.colour, p.label, p.dashed});
+  if (clears_some_disk(scenario, data.path)) {
+    legend.push_back({S::line, "#9ab8d6", "path under or over a threat (lighter)", true});
+  }
   for (auto& e : svg::top_view_symbols(scenario)) legend.push_back(std::move(e));
   for (auto& e : svg::profile_symbols(scenario)) legend.push_back(std::move(e));
-  // At most eight lines and the height bar: they end above the convergence panel's title.
-  const double below = svg::draw_legend(w, kSideX, kMapArea.y, legend);
-  if (scenario.terrain) svg::draw_height_bar(w, kSideX, below + 6, 180, heights);
+  if (data.seed) legend.push_back({S::line, seed_colour, "terrain under the seed (profile)", true});
+  double below = svg::draw_legend(w, kSideX, kMapArea.y, legend);
+  if (scenario.terrain) below = svg::draw_height_bar(w, kSideX, below + 6, 180, heights);
 
-  // The panel's title, then its own legend, above the plot.
-  w.text(kConvergence.x, kConvergence.y - 52, "convergence of the seeder",
-         "font-size=\"13\" font-weight=\"bold\"");
-  std::vector<svg::LegendEntry> z_legend{
-      {S::line, seed_colour, "Z of the seeder's first-ranked path"}};
-  if (std::isfinite(data.final_z)) {
-    z_legend.push_back(
-        {S::line, path_colour, "Z of the path: " + svg::tick_label(data.final_z), true});
+  // An evaluation has no history: its figure leaves the panel out (the caption has its Z) and
+  // writes its details there.
+  if (!data.history.empty()) {
+    draw_convergence_panel(w, below + 70, data, path_colour, seed_colour);
+  } else {
+    svg::draw_text_block(w, kSideX, below + 30, data.details, kDetailColumns,
+                         "class=\"details\" fill=\"#333\"");
   }
-  svg::draw_legend(w, kConvergence.x, kConvergence.y - 44, z_legend);
-  const std::vector<svg::ConvergenceLine> lines{{&data.history, seed_colour}};
-  svg::draw_convergence(w, kConvergence, lines, {data.final_z, path_colour});
 
   svg::draw_panel_title(w, kProfile, "altitude profile");
   svg::draw_profile(w, kProfile, scenario, paths);

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "sprout/figures/svg_axes.hpp"
+#include "sprout/figures/svg_section.hpp"
 
 namespace sprout::svg {
 namespace {
@@ -13,56 +16,6 @@ constexpr const char* kGroundLine = "#8c7355";
 constexpr const char* kBandFill = "#3a78c2";
 constexpr double kBandOpacity = 0.08;
 constexpr const char* kBandLine = "#3a6aa5";
-
-// A point of the vertical section under a path: the horizontal distance flown to it, and where
-// it is.
-struct Station {
-  double s;
-  double x, y;
-};
-
-// Horizontal distance flown at each waypoint, from 0 at the first.
-std::vector<double> distances(const Waypoints& path) {
-  std::vector<double> s(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    s[i] = s[i - 1] + std::hypot(path[i].x() - path[i - 1].x(), path[i].y() - path[i - 1].y());
-  }
-  return s;
-}
-
-// Stations along the path no further apart than `step`, so that the terrain and the threat
-// sections between waypoints are resolved.
-std::vector<Station> stations(const Waypoints& path, double step) {
-  std::vector<Station> out;
-  if (path.empty()) return out;
-  const std::vector<double> s = distances(path);
-  out.push_back({0, path[0].x(), path[0].y()});
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double length = s[i] - s[i - 1];
-    const int pieces = std::max(1, static_cast<int>(std::ceil(length / step)));
-    for (int k = 1; k <= pieces; ++k) {
-      const double u = static_cast<double>(k) / pieces;
-      const Vec3 p = path[i - 1] + u * (path[i] - path[i - 1]);
-      out.push_back({s[i - 1] + u * length, p.x(), p.y()});
-    }
-  }
-  return out;
-}
-
-// The vertical extent [lo, hi] of a zone of radius r at horizontal distance d from its axis, or
-// false where the section misses it.
-bool section(const ThreatZone& z, double r, double d, double& lo, double& hi) {
-  if (d >= r) return false;
-  if (z.shape == ThreatShape::sphere) {
-    const double half = std::sqrt(r * r - d * d);
-    lo = z.center.z() - half;
-    hi = z.center.z() + half;
-  } else {
-    lo = z.z_min;
-    hi = z.z_max;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -80,11 +33,23 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
       high = std::max(high, q.z());
     }
   }
-  const std::vector<Station> under = stations(main, std::max(1.0, length / 800));
+  const double step = std::max(1.0, length / 800);
+  const std::vector<Station> under = stations(main, step);
   std::vector<double> ground(under.size());
   for (std::size_t k = 0; k < under.size(); ++k) {
     ground[k] = sc.ground(under[k].x, under[k].y);
     low = std::min(low, ground[k]);
+  }
+  // The other paths (the seed) fly over other ground, and often further: each gets the line of
+  // its own ground to its end, so that no path runs on past the terrain drawn.
+  // (distance flown, ground height) beneath path p, for p >= 1.
+  std::vector<std::vector<std::pair<double, double>>> ground_of(paths.size());
+  for (std::size_t p = 1; p < paths.size(); ++p) {
+    if (!paths[p].points) continue;
+    for (const auto& st : stations(*paths[p].points, step)) {
+      ground_of[p].emplace_back(st.s, sc.ground(st.x, st.y));
+      low = std::min(low, ground_of[p].back().second);
+    }
   }
   const bool terrain_band = sc.altitude.reference == AltitudeReference::terrain;
   if (!terrain_band) high = std::max(high, sc.altitude.max);
@@ -96,6 +61,7 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
   auto clamp_y = [&](double z) { return sy(std::clamp(z, low - 1, high + 1)); };
   const AxesSpec axes{"distance flown along the path, horizontal (x-y), m", "altitude z, m", 8, 5};
 
+  w.open_group("class=\"profile\"");
   draw_grid(w, plot, sx, sy, axes);
   w.open_clipped_group(plot);
   // The altitude band: flat lines for absolute altitudes, following the ground for altitudes
@@ -115,9 +81,18 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
   w.polygon(band, std::string("fill=\"") + kBandFill + "\" fill-opacity=\"" + num(kBandOpacity) +
                       "\" stroke=\"none\"");
 
-  // Threat zones cut by the vertical section: danger radius light, hard radius dark. One polygon
-  // per stretch of stations inside the zone: its top edge forwards, its bottom edge back.
+  // Threat zones cut by the vertical section: danger radius light, hard radius dark (hatched for
+  // a cylinder). One polygon per stretch of stations inside the zone: its top edge forwards, its
+  // bottom edge back. A sphere's section is bounded by chords, a cylinder's by its flat bottom
+  // and top: a rectangle.
   for (const auto& z : sc.zones) {
+    const bool cylinder = z.shape == ThreatShape::cylinder;
+    const std::string shape_class =
+        std::string("class=\"") + (cylinder ? "section-cylinder" : "section-sphere") + "\" ";
+    const std::string hard_fill =
+        cylinder
+            ? "fill=\"" + cylinder_hatch(w) + "\" stroke=\"" + kHardFill + "\""
+            : std::string("fill=\"") + kHardFill + "\" fill-opacity=\"" + num(kHardOpacity) + "\"";
     for (const bool hard : {false, true}) {
       const double r = hard ? z.radii.hard : z.radii.danger;
       Points top, bottom;
@@ -125,18 +100,19 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
         if (top.size() >= 2) {
           Points shape = top;
           shape.insert(shape.end(), bottom.rbegin(), bottom.rend());
-          w.polygon(shape, hard ? std::string("fill=\"") + kHardFill + "\" fill-opacity=\"" +
-                                      num(kHardOpacity) + "\""
-                                : std::string("fill=\"") + kDangerFill + "\" fill-opacity=\"" +
-                                      num(2 * kDangerOpacity) + "\" stroke=\"" + kDangerStroke +
-                                      "\" stroke-width=\"0.8\" stroke-dasharray=\"5 3\"");
+          w.polygon(
+              shape,
+              shape_class + (hard ? hard_fill
+                                  : std::string("fill=\"") + kDangerFill + "\" fill-opacity=\"" +
+                                        num(2 * kDangerOpacity) + "\" stroke=\"" + kDangerStroke +
+                                        "\" stroke-width=\"0.8\" stroke-dasharray=\"5 3\""));
         }
         top.clear();
         bottom.clear();
       };
       for (const auto& st : under) {
         double lo = 0, hi = 0;
-        if (!section(z, r, std::hypot(st.x - z.center.x(), st.y - z.center.y()), lo, hi)) {
+        if (!zone_section(z, r, std::hypot(st.x - z.center.x(), st.y - z.center.y()), lo, hi)) {
           flush();
           continue;
         }
@@ -157,7 +133,15 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
     area.emplace_back(line.back().x(), plot.bottom() + 1);
     area.emplace_back(line.front().x(), plot.bottom() + 1);
     w.polygon(area, std::string("class=\"ground\" fill=\"") + kGroundFill + "\" stroke=\"none\"");
-    w.polyline(line, std::string("fill=\"none\" stroke=\"") + kGroundLine + "\"");
+    w.polyline(line,
+               std::string("class=\"ground-line\" fill=\"none\" stroke=\"") + kGroundLine + "\"");
+  }
+  for (std::size_t p = 1; p < paths.size(); ++p) {
+    if (ground_of[p].empty()) continue;
+    Points line;
+    for (const auto& at : ground_of[p]) line.emplace_back(sx(at.first), clamp_y(at.second));
+    w.polyline(line, "class=\"" + paths[p].css_class + "-ground\" fill=\"none\" stroke=\"" +
+                         paths[p].colour + "\" stroke-width=\"1\" stroke-dasharray=\"2 3\"");
   }
   const std::string band_line = std::string("fill=\"none\" stroke=\"") + kBandLine +
                                 "\" stroke-width=\"1.2\" stroke-dasharray=\"8 4\"";
@@ -178,6 +162,7 @@ void draw_profile(Writer& w, const Box& plot, const Scenario& sc,
   }
   w.close_group();
   draw_axes(w, plot, sx, sy, axes);
+  w.close_group();
 }
 
 std::vector<LegendEntry> profile_symbols(const Scenario& sc) {

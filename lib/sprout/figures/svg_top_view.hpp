@@ -1,7 +1,8 @@
 #pragma once
 // The top view of a scenario (paper Fig. 11): the terrain relief, each threat's hard radius
-// (filled) and danger radius (outlined), start and target, and paths, in the x-y plane at one
-// scale for x and y.
+// (filled for a sphere, hatched for a cylinder) and danger radius (outlined), start and target,
+// and paths, in the x-y plane at one scale for x and y. Where a path crosses a disk under or over
+// the zone, it is drawn lighter there (and, if asked, labelled with how it clears).
 #include <vector>
 
 #include "sprout/figures/svg_relief.hpp"

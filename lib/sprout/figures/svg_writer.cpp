@@ -111,6 +111,11 @@ void Writer::close_group() {
   out_ << "</g>\n";
 }
 
+void Writer::define_once(const std::string& id, std::string_view content) {
+  if (!defined_.insert(id).second) return;
+  out_ << "<defs>" << content << "</defs>\n";
+}
+
 std::string Writer::finish() {
   out_ << "</svg>\n";
   return out_.str();

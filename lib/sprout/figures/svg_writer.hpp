@@ -1,6 +1,7 @@
 #pragma once
 // The lowest layer of sprout's figures: an SVG document as text, with XML escaping and number
 // formatting that never writes "nan" or "inf" (a renderer would reject the whole file).
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -48,6 +49,9 @@ class Writer {
   void open_group(std::string_view attributes = "");
   void open_clipped_group(const Box& clip);
   void close_group();
+  // A definition (a fill pattern) that elements refer to as url(#id): written the first time
+  // that `id` is asked for, so that panels sharing one need not know who drew first.
+  void define_once(const std::string& id, std::string_view content);
   // Anything else, written as given.
   std::ostringstream& raw() { return out_; }
 
@@ -57,6 +61,7 @@ class Writer {
  private:
   std::ostringstream out_;
   int clips_ = 0;
+  std::set<std::string> defined_;
 };
 
 // "x1,y1 x2,y2 ..." of the finite points.
