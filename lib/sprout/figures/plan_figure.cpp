@@ -7,7 +7,6 @@
 #include "sprout/figures/svg_clearance.hpp"
 #include "sprout/figures/svg_convergence.hpp"
 #include "sprout/figures/svg_profile.hpp"
-#include "sprout/figures/svg_section.hpp"
 #include "sprout/figures/svg_style.hpp"
 #include "sprout/figures/svg_top_view.hpp"
 
@@ -24,14 +23,6 @@ constexpr double kSideX = 800;  // the right column: legend, then convergence
 constexpr double kConvergenceTop = 392, kConvergenceMinHeight = 150;
 constexpr std::size_t kDetailColumns = 56;  // characters of 12 px text across the right column
 const svg::Box kProfile{kMargin, 690, kFigureWidth - kMargin - 24, 210};
-
-// True when the path crosses some threat's disk under or over the zone (the top view then draws
-// those stretches lighter and labels them).
-bool clears_some_disk(const Scenario& scenario, const Waypoints& path) {
-  if (path.empty()) return false;
-  const double step = std::max(1.0, svg::distances(path).back() / 800);
-  return !svg::clear_stretches(scenario.zones, svg::stations(path, step)).empty();
-}
 
 void draw_convergence_panel(svg::Writer& w, double top, const PlanFigureData& data,
                             const std::string& path_colour, const std::string& seed_colour) {
@@ -76,9 +67,10 @@ std::string plan_figure_svg(const Scenario& scenario, const PlanFigureData& data
 
   std::vector<svg::LegendEntry> legend;
   for (const auto& p : paths) legend.push_back({S::line, p.colour, p.label, p.dashed});
-  if (clears_some_disk(scenario, data.path)) {
-    legend.push_back({S::line, "#9ab8d6", "path under or over a threat (lighter)", true});
-  }
+  const bool lighter = std::any_of(paths.begin(), paths.end(), [&](const svg::StyledPath& p) {
+    return svg::clears_some_disk(scenario.zones, *p.points);
+  });
+  if (lighter) legend.push_back(svg::clear_stretch_legend());
   for (auto& e : svg::top_view_symbols(scenario)) legend.push_back(std::move(e));
   for (auto& e : svg::profile_symbols(scenario)) legend.push_back(std::move(e));
   if (data.seed) legend.push_back({S::line, seed_colour, "terrain under the seed (profile)", true});

@@ -59,6 +59,17 @@ std::vector<ClearStretch> clear_stretches(const std::vector<ThreatZone>& zones,
   return out;
 }
 
+bool clears_some_disk(const std::vector<ThreatZone>& zones, const Waypoints& path) {
+  if (path.empty()) return false;
+  const double step = std::max(1.0, distances(path).back() / 800);
+  return !clear_stretches(zones, stations(path, step)).empty();
+}
+
+LegendEntry clear_stretch_legend() {
+  // Grey for any path's colour: the veil lightens each path alike.
+  return {LegendEntry::Symbol::line, "#b0b0b0", "lighter: under or over a threat", true, 1.0};
+}
+
 std::string clearance_label(const ClearStretch& c) {
   return "passes " + tick_label(c.gap) + " m " +
          (c.side == ClearStretch::Side::under ? "under" : "over");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sprout/figures/svg_section.hpp"
+#include "sprout/figures/svg_style.hpp"
 
 namespace sprout::svg {
 
@@ -25,6 +26,12 @@ struct ClearStretch {
 // (under) or down (over) to the zone's surface.
 std::vector<ClearStretch> clear_stretches(const std::vector<ThreatZone>& zones,
                                           const std::vector<Station>& along);
+
+// True when the path has some such stretch (a figure's legend then explains the lighter line).
+bool clears_some_disk(const std::vector<ThreatZone>& zones, const Waypoints& path);
+
+// The legend line for those stretches.
+LegendEntry clear_stretch_legend();
 
 // "passes 120 m under" / "passes 35.5 m over".
 std::string clearance_label(const ClearStretch& stretch);

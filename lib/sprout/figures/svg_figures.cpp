@@ -2,7 +2,10 @@
 // (plan_figure.cpp) uses as well.
 #include "sprout/figures/svg_figures.hpp"
 
+#include <algorithm>
+
 #include "sprout/figures/svg_axes.hpp"
+#include "sprout/figures/svg_clearance.hpp"
 #include "sprout/figures/svg_convergence.hpp"
 #include "sprout/figures/svg_style.hpp"
 #include "sprout/figures/svg_top_view.hpp"
@@ -51,6 +54,10 @@ std::string top_view_svg(const std::string& text, const Scenario& scenario,
         {svg::LegendEntry::Symbol::line, series_colour(k), paths[k].label, paths[k].dashed});
   }
   const svg::HeightRange heights = svg::draw_top_view(w, plot, scenario, styled);
+  const bool lighter = std::any_of(paths.begin(), paths.end(), [&](const LabelledPath& p) {
+    return svg::clears_some_disk(scenario.zones, p.path);
+  });
+  if (lighter) legend.push_back(svg::clear_stretch_legend());
   for (auto& e : svg::top_view_symbols(scenario)) legend.push_back(std::move(e));
   const double x = plot.right() + 20;
   const double below = svg::draw_legend(w, x, kTop, legend);
