@@ -124,7 +124,7 @@ TEST_CASE("plan figure: a path under a sphere and over a cylinder says how it cl
   CHECK(occurrences(svg, "class=\"clearance\"") == 2);  // the path's; the seed's are not labelled
   CHECK(occurrences(svg, "class=\"path-clear\"") == 2);
   CHECK(occurrences(svg, "class=\"seed-clear\"") == 2);
-  CHECK(contains(svg, "lighter: under or over a threat"));
+  CHECK(contains(svg, "under/over a threat"));
   CHECK(renders(dir, svg, "clearance"));
 
   SUBCASE("a path through the sphere is in it, not under it") {
@@ -140,7 +140,7 @@ TEST_CASE("plan figure: a path under a sphere and over a cylinder says how it cl
     data.seed.reset();
     const std::string beside = plan_figure_svg(scenario, data);
     CHECK_FALSE(contains(beside, "class=\"clearance\""));
-    CHECK_FALSE(contains(beside, "lighter: under or over a threat"));
+    CHECK_FALSE(contains(beside, "under/over a threat"));
   }
 }
 
@@ -150,7 +150,7 @@ TEST_CASE("bench's top view: paths under or over a threat are lighter there, and
       "paths", scenario, {{"under and over", line_at(100)}, {"through", line_at(300)}});
   CHECK(occurrences(svg, "class=\"path-clear\"") == 3);  // 2 + the second's over the cylinder
   CHECK_FALSE(contains(svg, "class=\"clearance\""));     // one label per path would crowd it
-  CHECK(contains(svg, "lighter: under or over a threat"));
+  CHECK(contains(svg, "under/over a threat"));
   CHECK(contains(svg, "cylinder: hard radius"));
 }
 

@@ -67,7 +67,7 @@ bool clears_some_disk(const std::vector<ThreatZone>& zones, const Waypoints& pat
 
 LegendEntry clear_stretch_legend() {
   // Grey for any path's colour: the veil lightens each path alike.
-  return {LegendEntry::Symbol::line, "#b0b0b0", "lighter: under or over a threat", true, 1.0};
+  return {LegendEntry::Symbol::line, "#b0b0b0", "under/over a threat", true, 1.0};
 }
 
 std::string clearance_label(const ClearStretch& c) {
