@@ -91,7 +91,7 @@ set_source_files_properties(test_spso_plugin.cpp test_plugin_term_cli.cpp PROPER
 # The Python module (python/): unit checks, scipy.optimize from an MSPGPP seed, plugins. Plain
 # unittest scripts run by the interpreter the module was built for.
 if(SPROUT_PYTHON_MODULE_DIR)
-  foreach(suite module scipy plugins pagmo scene pickle)
+  foreach(suite module scipy plugins pagmo scene pickle progress)
     add_test(NAME python.${suite}
              COMMAND ${SPROUT_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT
@@ -100,7 +100,7 @@ if(SPROUT_PYTHON_MODULE_DIR)
 else()
   # Without the module the suites are still listed, and CTest counts them as skipped, so that a
   # build without pybind11 (or with SPROUT_BUILD_PYTHON=OFF) says what it did not test.
-  foreach(suite module scipy plugins pagmo scene pickle)
+  foreach(suite module scipy plugins pagmo scene pickle progress)
     add_test(NAME python.${suite}
              COMMAND ${CMAKE_COMMAND} -E echo
                      "SKIPPED: the Python module is not built (SPROUT_BUILD_PYTHON off, or no pybind11 / python3-dev)")

@@ -132,7 +132,7 @@ TEST_CASE("run control: every built-in refiner ends at once on a stop and keeps 
   }
 }
 
-TEST_CASE("run control: a stop ends the bench after the run in progress, its table counting it") {
+TEST_CASE("run control: a stop ends the bench, and the run it cut short is left out") {
   BenchConfig config;
   config.scenarios = {test::paper()};
   config.seeders = {"pso", "gwo"};
@@ -141,7 +141,7 @@ TEST_CASE("run control: a stop ends the bench after the run in progress, its tab
   RunControl control;
   config.control = &control;
   std::size_t started = 0;
-  // The third run's start asks for the stop: that run is made, no other.
+  // The third run's start asks for the stop: that run is cut short and left out.
   const BenchProgress stop_at_third = [&](const std::string&, const std::string&, std::size_t,
                                           std::size_t) {
     if (++started == 3) control.request_stop();
@@ -151,10 +151,10 @@ TEST_CASE("run control: a stop ends the bench after the run in progress, its tab
   for (const auto& s : config.seeders) options.push_back(registry.default_options(s));
   const BenchResult r = run_bench(config, registry, options, stop_at_third);
   CHECK(r.interrupted);
-  CHECK(r.runs.size() == 3);
+  CHECK(r.runs.size() == 2);
   REQUIRE(r.summaries.size() == 1);  // gwo never started
   CHECK(r.summaries[0].seeder == "pso");
-  CHECK(r.summaries[0].runs == 3);
+  CHECK(r.summaries[0].runs == 2);
   const Progress last = control.latest();
   CHECK(last.tasks == 8);
   CHECK(last.task_index == 2);

@@ -98,6 +98,11 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
         // One plan per run, as `sprout plan` makes it: the unrefined row is its seeding, the
         // refined row its result, so both rows share one seeding.
         const PlanResult plan = plan_path(problem, *seeders[k], config.refiner.get(), request);
+        if (plan.interrupted) {
+          // Cut short, the run is not one of the budget's: it would skew the statistics.
+          result.interrupted = true;
+          break;
+        }
         const SeedResult& s = plan.seeding;
         BenchRun run;
         run.scenario = scenario->name;

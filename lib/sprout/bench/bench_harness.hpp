@@ -32,8 +32,9 @@ struct BenchConfig {
   // The objective of each scenario (for example with a plugin's cost terms); when empty, the
   // paper's: Z1..Z4 with the scenario's weights.
   std::function<std::shared_ptr<const Objective>(std::shared_ptr<const Scenario>)> objective;
-  // Optional: each run is reported to it as a task ("mspgpp seed 3", run i of all) and plans
-  // under it; a stop request ends the bench after the run in progress (BenchResult::interrupted).
+  // Optional: each run is reported to it as a task ("paper / mspgpp seed 3", run i of all) and
+  // plans under it; a stop request ends the run in progress, which is left out (cut short, it is
+  // not a run of the budget), and the bench with it (BenchResult::interrupted).
   RunControl* control = nullptr;
 };
 
