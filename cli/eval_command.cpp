@@ -2,6 +2,7 @@
 // same files `plan` writes for it (CSV, figure, mission files).
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
@@ -15,6 +16,7 @@
 #include "sprout/figures/plan_figure.hpp"
 #include "sprout/io/evaluation_json.hpp"
 #include "sprout/io/path_io.hpp"
+#include "sprout/mission/geo_frame.hpp"
 #include "sprout/path/bspline.hpp"
 #include "sprout/path/route.hpp"
 #include "sprout/report/plan_report.hpp"
@@ -69,8 +71,11 @@ int run_eval(const EvalOptions& given) {
                      "length to N points");
   }
   std::vector<std::string> notes;  // what the path file held but the path does not use
+  // GPX and GeoJSON paths are placed with the frame the mission files are written with.
+  const std::unique_ptr<GeoFrame> geo =
+      scenario->geo.source == GeoSource::none ? nullptr : make_geo_frame(scenario->geo);
   Waypoints path = o.straight ? straight_path(*scenario, scenario->evaluation.samples)
-                              : read_path_file(o.path_file, &notes);
+                              : read_path_file(o.path_file, &notes, geo.get());
   if (o.agl) agl_to_absolute(*scenario, path);
   require_endpoints(*scenario, path);
   const std::size_t points_in_file = path.size();
@@ -128,8 +133,9 @@ Command add_eval_command(CLI::App& app) {
   add_scenario_argument(*command, options->scenario);
   command->add_option(
       "--path", options->path_file,
-      "Path file: CSV with columns x,y,z (a header names them in any order) or a result "
-      "JSON with \"path\"");
+      "Path file: CSV with columns x,y,z (a header names them in any order), a result JSON "
+      "with \"path\", or with the scenario's \"geo\" a GPX track or route or a GeoJSON "
+      "LineString (docs/missions.md)");
   command->add_flag("--agl", options->agl,
                     "--path's z values are heights above the terrain, not absolute altitudes");
   command->add_flag("--resample", options->resample,

@@ -44,8 +44,12 @@ endfunction()
 sprout_stage_library(core STAGES base scenario path objective)
 target_link_libraries(sprout_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 
+# expat reads GPX path files (io/path_gpx.cpp): the XML parser GDAL itself links (Debian:
+# libexpat1-dev, which libgdal-dev depends on).
+find_package(EXPAT REQUIRED)
 sprout_stage_library(io STAGES io)
-target_link_libraries(sprout_io PUBLIC sprout::core nlohmann_json::nlohmann_json)
+target_link_libraries(sprout_io PUBLIC sprout::core nlohmann_json::nlohmann_json
+                      PRIVATE EXPAT::EXPAT)
 
 sprout_stage_library(pipeline STAGES pipeline extension report)
 target_link_libraries(sprout_pipeline PUBLIC sprout::io PRIVATE Threads::Threads ${CMAKE_DL_LIBS})

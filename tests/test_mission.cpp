@@ -11,6 +11,7 @@
 #include "scenario_fixtures.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
+#include "sprout/mission/geo_frame.hpp"
 #include "sprout/mission/mission.hpp"
 #include "sprout/mission/mission_formats.hpp"
 
@@ -185,6 +186,13 @@ TEST_CASE("mission: \"geo\": \"dem\" converts through the DEM's own CRS") {
   CHECK(m.waypoints[0].lon_deg == doctest::Approx(expected_lon).epsilon(3e-7));
   CHECK(m.waypoints[0].alt_amsl == doctest::Approx(100));
   CHECK(m.home.alt_amsl == doctest::Approx(10));  // the DEM under the start
+  // Read back (a GeoJSON or GPX path, path_io.hpp): the inverse through the same CRS.
+  const auto frame = make_geo_frame(s.geo);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Vec3 back = frame->to_local(m.waypoints[i]);
+    CAPTURE(i);
+    CHECK((back - (i == 0 ? s.start : s.target)).norm() < 1e-6);
+  }
 
   // The same DEM read in file order (cell_size) has no georeference to convert through.
   json file_order = doc;

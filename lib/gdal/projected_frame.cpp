@@ -21,7 +21,8 @@ class ProjectedFrame : public GeoFrame {
     source_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     target_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // lon, lat
     transform_.reset(OGRCreateCoordinateTransformation(&source_, &target_));
-    if (!transform_) {
+    inverse_.reset(OGRCreateCoordinateTransformation(&target_, &source_));
+    if (!transform_ || !inverse_) {
       throw InputError("geo", "the DEM's coordinate system cannot be converted to WGS 84");
     }
   }
@@ -32,6 +33,14 @@ class ProjectedFrame : public GeoFrame {
     }
     return {y, x, p.z()};
   }
+  // z is AMSL both ways, as the DEM's heights are.
+  Vec3 to_local(const GeoPoint& g) const override {
+    double x = g.lon_deg, y = g.lat_deg;
+    if (!inverse_->Transform(1, &x, &y)) {
+      throw InputError("geo", "a latitude and longitude cannot be converted to the DEM's x, y");
+    }
+    return {x, y, g.alt_amsl};
+  }
 
  private:
   OGRSpatialReference source_, target_;
@@ -40,7 +49,7 @@ class ProjectedFrame : public GeoFrame {
       OGRCoordinateTransformation::DestroyCT(t);
     }
   };
-  std::unique_ptr<OGRCoordinateTransformation, Destroy> transform_;
+  std::unique_ptr<OGRCoordinateTransformation, Destroy> transform_, inverse_;
 };
 
 }  // namespace

@@ -18,7 +18,7 @@ target_compile_options(sprout_core_fuzz PRIVATE ${SPROUT_FUZZ_FLAGS})
 target_compile_definitions(sprout_core_fuzz PRIVATE SPROUT_GDAL_LINKED)
 target_link_libraries(sprout_core_fuzz
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB ${CMAKE_DL_LIBS} sprout_warnings)
+  PRIVATE GDAL::GDAL PkgConfig::GEOGRAPHICLIB EXPAT::EXPAT ${CMAKE_DL_LIBS} sprout_warnings)
 
 foreach(input scenario path dem)
   add_executable(fuzz_${input} fuzz_${input}.cpp fuzz_inputs.cpp)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -9,6 +10,8 @@
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/text_file.hpp"
 #include "sprout/io/path_csv.hpp"
+#include "sprout/io/path_geojson.hpp"
+#include "sprout/io/path_gpx.hpp"
 #include "sprout/path/check_nodes.hpp"
 
 namespace sprout {
@@ -24,15 +27,64 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
-Waypoints read_json(const std::string& text, const std::string& name) {
-  nlohmann::json doc;
+nlohmann::json parse_json(const std::string& text, const std::string& name) {
   try {
-    doc = nlohmann::json::parse(text);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse errors, and overflow such as 1e999
     throw InputError("path", name + " is not valid JSON: " + e.what());
   }
+}
+
+bool has_extension(const std::string& name, const char* extension) {
+  std::string lower = std::filesystem::path(name).extension().string();
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == extension;
+}
+
+// How a path file is read: by its extension (.gpx, .geojson), else by its first character: '<'
+// GPX, '{' or '[' JSON (GeoJSON when its "type" is one of GeoJSON's), anything else CSV.
+enum class PathFileFormat { csv, json, geojson, gpx };
+
+PathFileFormat path_file_format(const std::string& name, const std::string& body) {
+  if (has_extension(name, ".gpx")) return PathFileFormat::gpx;
+  if (has_extension(name, ".geojson")) return PathFileFormat::geojson;
+  const std::string first = trim(body.substr(0, 4096)).substr(0, 1);
+  if (first == "<") return PathFileFormat::gpx;
+  if (first == "{" || first == "[") return PathFileFormat::json;
+  return PathFileFormat::csv;
+}
+
+const char* format_name(PathFileFormat format) {
+  return format == PathFileFormat::gpx ? "GPX" : "GeoJSON";
+}
+
+// Latitude, longitude and altitude AMSL to the scenario's x, y, z, through the frame the mission
+// files are written with.
+Waypoints geodetic_to_local(const std::vector<GeoPoint>& points, PathFileFormat format,
+                            const std::string& name, const GeoFrame* frame) {
+  if (!frame) {
+    throw InputError("path", name + ": a " + std::string(format_name(format)) +
+                                 " path needs the scenario's \"geo\" to place its latitudes and "
+                                 "longitudes in the scenario's x, y, z: add \"geo\": "
+                                 "{\"origin_lat\", \"origin_lon\", \"origin_alt_amsl\"} "
+                                 "(docs/missions.md), or give the path as CSV or JSON");
+  }
+  Waypoints path;
+  path.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 p = frame->to_local(points[i]);
+    if (!p.allFinite()) {
+      throw InputError("path", name + ": point " + std::to_string(i) +
+                                   " does not convert to the scenario's x, y, z");
+    }
+    path.push_back(p);
+  }
+  return path;
+}
+
+Waypoints read_json(const nlohmann::json& doc, const std::string& name) {
   const nlohmann::json* points = doc.is_array() ? &doc : nullptr;
-  if (doc.is_object() && doc.contains("path")) points = &doc["path"];
+  if (doc.is_object() && doc.contains("path")) points = &doc.at("path");
   if (!points || !points->is_array()) {
     throw InputError("path", name + ": expected a \"path\" array of [x, y, z] points");
   }
@@ -64,12 +116,36 @@ Waypoints read_json(const std::string& text, const std::string& name) {
 }  // namespace
 
 Waypoints parse_path_text(const std::string& text, const std::string& name,
-                          std::vector<std::string>* notes) {
+                          std::vector<std::string>* notes, const GeoFrame* frame) {
   // A UTF-8 byte-order mark, as some editors and spreadsheets write, is not part of the text.
   const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
-  const std::string first = trim(body).substr(0, 1);
-  Waypoints path =
-      (first == "{" || first == "[") ? read_json(body, name) : parse_path_csv(body, name, notes);
+  Waypoints path;
+  switch (path_file_format(name, body)) {
+    case PathFileFormat::csv:
+      path = parse_path_csv(body, name, notes);
+      break;
+    case PathFileFormat::json: {
+      const nlohmann::json doc = parse_json(body, name);
+      path = is_geojson(doc) ? geodetic_to_local(parse_path_geojson(doc, name, notes),
+                                                 PathFileFormat::geojson, name, frame)
+                             : read_json(doc, name);
+      break;
+    }
+    case PathFileFormat::geojson: {
+      const nlohmann::json doc = parse_json(body, name);
+      if (!is_geojson(doc)) {
+        throw InputError("path", name +
+                                     ": not GeoJSON: expected an object whose \"type\" is "
+                                     "FeatureCollection, Feature or LineString");
+      }
+      path = geodetic_to_local(parse_path_geojson(doc, name, notes), PathFileFormat::geojson, name,
+                               frame);
+      break;
+    }
+    case PathFileFormat::gpx:
+      path = geodetic_to_local(parse_path_gpx(body, name, notes), PathFileFormat::gpx, name, frame);
+      break;
+  }
   if (path.size() < 2) {
     throw InputError("path",
                      name + ": a path needs at least 2 points, got " + std::to_string(path.size()));
@@ -77,9 +153,10 @@ Waypoints parse_path_text(const std::string& text, const std::string& name,
   return path;
 }
 
-Waypoints read_path_file(const std::filesystem::path& file, std::vector<std::string>* notes) {
+Waypoints read_path_file(const std::filesystem::path& file, std::vector<std::string>* notes,
+                         const GeoFrame* frame) {
   const std::string text = read_text_file(file, kMaxPathBytes, "path", "the limit of path files");
-  return parse_path_text(text, file.string(), notes);
+  return parse_path_text(text, file.string(), notes, frame);
 }
 
 void agl_to_absolute(const Scenario& s, Waypoints& path) {

@@ -18,6 +18,11 @@ class LocalCartesianFrame : public GeoFrame {
     frame_.Reverse(p.x(), p.y(), p.z(), g.lat_deg, g.lon_deg, g.alt_amsl);
     return g;
   }
+  Vec3 to_local(const GeoPoint& g) const override {
+    Vec3 p;
+    frame_.Forward(g.lat_deg, g.lon_deg, g.alt_amsl, p.x(), p.y(), p.z());
+    return p;
+  }
 
  private:
   GeographicLib::LocalCartesian frame_;

@@ -98,9 +98,10 @@ std::string qgc_wpl_text(const Mission& m) {
 
 std::string geojson_text(const Mission& m, const std::string& name) {
   json coordinates = json::array();
-  for (const auto& p : m.waypoints) {
-    coordinates.push_back({degrees(p.lon_deg), degrees(p.lat_deg), metres(p.alt_amsl)});
-  }
+  // Unrounded (17 significant digits): GeoJSON is data as well as a map layer, and `sprout eval
+  // --path` reads it back as the same points (docs/missions.md). The .plan and WPL files, for
+  // ground stations, keep 8 decimals of a degree and 3 of a metre.
+  for (const auto& p : m.waypoints) coordinates.push_back({p.lon_deg, p.lat_deg, p.alt_amsl});
   json collection = {
       {"type", "FeatureCollection"},
       {"features",

@@ -27,12 +27,15 @@ struct GeoSpec {
   std::string dem_crs;  // source == dem: the DEM's CRS as WKT (filled by build_derived)
 };
 
-// Converts local points to latitude, longitude and altitude AMSL (made by make_geo_frame,
-// sprout/mission/geo_frame.hpp).
+// Converts local points to latitude, longitude and altitude AMSL and back (made by
+// make_geo_frame, sprout/mission/geo_frame.hpp). to_local is to_geodetic's inverse: a path
+// written as a mission or GeoJSON reads back as the same points (path_io.hpp), to rounding.
 class GeoFrame {
  public:
   virtual ~GeoFrame() = default;
   virtual GeoPoint to_geodetic(const Vec3& local) const = 0;
+  // Throws InputError("geo", ...) when the point cannot be converted.
+  virtual Vec3 to_local(const GeoPoint& geodetic) const = 0;
 };
 
 }  // namespace sprout
