@@ -13,11 +13,14 @@ message(STATUS "sprout: pagmo2 ${pagmo_VERSION} found; building sprout::pagmo")
 file(GLOB SPROUT_PAGMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sprout_pagmo ${SPROUT_PAGMO_SOURCES})
 add_library(sprout::pagmo ALIAS sprout_pagmo)
-set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo POSITION_INDEPENDENT_CODE ON
-                      INSTALL_RPATH "$ORIGIN")
-# The installed `sprout` command uses it, so it is installed beside the other libraries; it is
-# not (yet) part of the exported package (docs/embedding.md lists sprout::core/plugins/refine).
-install(TARGETS sprout_pagmo LIBRARY)
+set_target_properties(sprout_pagmo PROPERTIES OUTPUT_NAME sprout_pagmo EXPORT_NAME pagmo
+                      POSITION_INDEPENDENT_CODE ON INSTALL_RPATH "$ORIGIN")
+# Installed beside the other libraries (the installed `sprout` command loads it from there), in
+# the exported package with its headers: find_package(sprout) then has sprout::pagmo, and finds
+# pagmo itself, only when this build had pagmo (cmake/sproutConfig.cmake.in; docs/pagmo.md).
+install(TARGETS sprout_pagmo EXPORT sproutTargets)
+install(DIRECTORY include/sprout/pagmo/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sprout/pagmo
+        FILES_MATCHING PATTERN "*.hpp")
 if(BUILD_SHARED_LIBS)
   # A shared `sprout` command does not link it: it loads it on first use (cli/pagmo_loader.cpp),
   # as a sprout module, from the folder of libsprout_core (sprout/base/module_loader.hpp).
@@ -38,4 +41,4 @@ target_compile_definitions(sprout_pagmo PUBLIC SPROUT_HAVE_PAGMO)
 # pagmo's and Boost's headers are system headers (an imported target's include directories are
 # SYSTEM), so -Werror applies to sprout's code only.
 target_link_libraries(sprout_pagmo PUBLIC sprout::plugins sprout::refine sprout::figures Pagmo::pagmo
-                      PRIVATE sprout_warnings)
+                      PRIVATE $<BUILD_INTERFACE:sprout_warnings>)

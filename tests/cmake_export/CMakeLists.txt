@@ -23,3 +23,11 @@ add_library(consumer_spso MODULE ${EXAMPLES_DIR}/spso_plugin.cpp)
 target_include_directories(consumer_spso PRIVATE ${EXAMPLES_DIR})
 target_link_libraries(consumer_spso PRIVATE sprout::pipeline)
 target_compile_options(consumer_spso PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# With pagmo2, the package has sprout::pagmo and its headers (docs/pagmo.md's C++ interface).
+# run_consumer.cmake checks that a package which installed libsprout_pagmo has it.
+if(TARGET sprout::pagmo)
+  add_executable(consumer_pagmo consumer_pagmo.cpp)
+  target_link_libraries(consumer_pagmo PRIVATE sprout::pagmo)
+  target_compile_options(consumer_pagmo PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()

@@ -53,6 +53,16 @@ if(pagmo_module)
     message(FATAL_ERROR "the installed sprout did not load sprout::pagmo:\n${last_output}")
   endif()
   message(STATUS "the installed sprout loaded sprout::pagmo (pagmo:* seeders listed)")
+  # ... and the package exports it with its headers: the consumer linked it and runs.
+  if(NOT EXISTS ${build}/consumer_pagmo)
+    message(FATAL_ERROR "libsprout_pagmo is installed but the package has no sprout::pagmo "
+                        "target: the consumer's consumer_pagmo was not built")
+  endif()
+  run(${build}/consumer_pagmo)
+  if(NOT last_output MATCHES "consumer_pagmo: OK")
+    message(FATAL_ERROR "consumer_pagmo failed:\n${last_output}")
+  endif()
+  message(STATUS "${last_output}")
 endif()
 
 # The installed Python module imports from the prefix (its run path finds the libraries there).
