@@ -18,7 +18,7 @@
 #include "sprout/bench/bench_scene.hpp"
 #include "sprout/io/scenario_io.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
-#include "sprout/plugins/builtin_seeders.hpp"
+#include "sprout/plugins/offered_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
 
 namespace sprout::cli {
@@ -90,8 +90,9 @@ int run(const BenchOptions& o) {
   config.objective = [&plugins](std::shared_ptr<const Scenario> s) {
     return objective_with_plugins(std::move(s), plugins);
   };
-  // By default sprout's own seeders; pagmo's and plugins' are named (pagmo:cmaes, ...).
-  config.seeders = o.seeders.empty() ? builtin_seeder_registry().names() : split_list(o.seeders);
+  // By default sprout's own seeders and the plugins'; pagmo's are named (pagmo:cmaes, ...).
+  config.seeders =
+      o.seeders.empty() ? default_bench_seeders(load_plugins(plugins)) : split_list(o.seeders);
   if (config.seeders.empty()) throw InputError("--seeders", "names no seeder");
   const SeederRegistry registry = seeder_registry(plugins, config.seeders);
   std::vector<OptionValues> options;
@@ -181,8 +182,10 @@ Command add_bench_command(CLI::App& app) {
   command->add_option("scenarios", o->scenarios,
                       "Scenario files or built-in names (default paper)");
   add_endpoint_options(*command, o->endpoints);
-  command->add_option("--seeders", o->seeders,
-                      "Comma-separated seeders (default: sprout's own; pagmo:* by name)");
+  command->add_option(
+      "--seeders", o->seeders,
+      "Comma-separated seeders (default: sprout's own, mspgpp,pgpp,pso,gwo,rrt, then "
+      "every --plugin's; pagmo:* only by name)");
   command->add_option("--runs", o->runs, "Seeds per seeder and scenario")->capture_default_str();
   command->add_option("--iterations", o->iterations, "Iteration budget of every run (paper: 50)")
       ->capture_default_str();

@@ -39,4 +39,8 @@ SeederRegistry offered_seeders(const PluginSet& plugins, const std::vector<std::
   return seeders_with(plugins, !all_builtin);
 }
 
+std::vector<std::string> default_bench_seeders(const PluginSet& plugins) {
+  return seeders_with(plugins, false).names();
+}
+
 }  // namespace sprout

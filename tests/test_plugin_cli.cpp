@@ -6,6 +6,7 @@
 
 #include "cli_runner.hpp"
 #include "sprout/base/version.hpp"
+#include "sprout/plugins/builtin_seeders.hpp"
 
 using namespace sprout::test;
 
@@ -78,6 +79,36 @@ TEST_CASE("plugin cli: eval and bench see the plugin's term and seeder") {
   check_clean(b);
   CHECK(b.code == 0);
   CHECK(contains(b.out, "detour"));
+}
+
+// bench without --seeders: sprout's own seeders, then every seeder a --plugin registers.
+TEST_CASE("plugin cli: bench's default seeders are the built-in ones, then the plugin's") {
+  TempDir dir;
+  std::string builtin;  // "mspgpp,pgpp,..." from the library's registry
+  for (const auto& name : sprout::builtin_seeder_registry().names()) {
+    builtin += (builtin.empty() ? "" : ",") + name;
+  }
+  auto seeders_of = [](const Run& r) {
+    const json report = parse_json(r.out);  // named: the loop must not outlive it
+    std::string names;
+    for (const auto& s : report.at("summaries")) {
+      names += (names.empty() ? "" : ",") + s.at("seeder").get<std::string>();
+    }
+    return names;
+  };
+  const std::string bench = "bench paper --runs 1 --iterations 3 --threads 1 --json -q";
+  const Run plain = run_sprout(dir, bench);
+  check_clean(plain);
+  REQUIRE(plain.code == 0);
+  CHECK(seeders_of(plain) == builtin);
+  const Run with_plugin = run_sprout(dir, bench + " --plugin " + kPlugin);
+  check_clean(with_plugin);
+  REQUIRE(with_plugin.code == 0);
+  CHECK(seeders_of(with_plugin) == builtin + ",detour");  // the example plugin's seeder
+  // bench --help names the same default list, in that order.
+  const Run help = run_sprout(dir, "bench --help");
+  CAPTURE(help.out);
+  CHECK(contains(help.out, builtin));
 }
 
 TEST_CASE("plugin cli: a plugin that cannot be used is refused with one line naming --plugin") {

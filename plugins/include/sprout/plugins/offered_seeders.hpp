@@ -18,4 +18,10 @@ SeederRegistry offered_seeders(const PluginSet& plugins);
 // has no pagmo, saying so, rather than "no seeder named".
 SeederRegistry offered_seeders(const PluginSet& plugins, const std::vector<std::string>& named);
 
+// The seeders `sprout bench` runs when it is not given --seeders: sprout's own
+// (builtin_seeders.hpp: mspgpp, pgpp, pso, gwo, rrt), then every seeder the loaded plugins
+// register, in their order: a plugin loaded into a bench is there to be compared. pagmo's join
+// only by name (twelve algorithms, and 27 ms to load pagmo).
+std::vector<std::string> default_bench_seeders(const PluginSet& plugins);
+
 }  // namespace sprout
