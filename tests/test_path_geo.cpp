@@ -272,3 +272,34 @@ TEST_CASE("path geo: a malformed GPX given to eval is one error line, exit 2, no
   check_no_output_file(dir, "e.json");
   check_no_output_file(dir, "e.geojson");
 }
+
+// A file cut short anywhere (a download that broke off, an editor's crash) is read or refused
+// with an InputError, never another exception or a crash.
+TEST_CASE("path geo: every prefix of a GPX and a GeoJSON file is read or cleanly refused") {
+  const auto frame = origin_frame();
+  const std::string gpx = std::string(kGpxHead) +
+                          "<trk><name>a &amp; b</name><trkseg>\n"
+                          "<trkpt lat=\"-10.5\" lon=\"105.6\"><ele>300</ele></trkpt>\n"
+                          "<trkpt lat=\"-10.4\" lon=\"105.7\"><ele>2.5e2</ele></trkpt>\n"
+                          "</trkseg></trk></gpx>\n";
+  const std::string geojson =
+      R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+          "geometry": {"type": "LineString", "coordinates": [[105.6, -10.5, 300],
+          [105.7, -10.4, 250]]}}]})";
+  for (const auto& [text, name] : {std::pair<std::string, std::string>{gpx, "cut.gpx"},
+                                   std::pair<std::string, std::string>{geojson, "cut.geojson"}}) {
+    std::size_t read = 0;
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      try {
+        if (sprout::parse_path_text(text.substr(0, n), name, nullptr, frame.get()).size() == 2) {
+          ++read;
+        }
+      } catch (const sprout::InputError&) {
+        // refused, as it should be when cut
+      } catch (const std::exception& e) {
+        FAIL_CHECK("a prefix of " << n << " bytes threw a non-InputError: " << e.what());
+      }
+    }
+    CHECK(read >= 1);  // the whole file (and a cut in its trailing white space)
+  }
+}
