@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "library_words.hpp"
+#include "process_clock.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/version.hpp"
 #include "whole_numbers.hpp"
@@ -19,6 +20,7 @@ constexpr int kInternalError = 3;
 }  // namespace
 
 int main(int argc, char** argv) {
+  sprout::cli::mark_process_start();
   CLI::App app{"sprout: three-dimensional UAV path planning over terrain through threat zones",
                "sprout"};
   app.set_version_flag("--version", std::string("sprout ") + sprout::kVersion);

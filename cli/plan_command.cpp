@@ -9,6 +9,7 @@
 #include "output.hpp"
 #include "path_exports.hpp"
 #include "plugin_options.hpp"
+#include "process_clock.hpp"
 #include "run_watch.hpp"
 #include "scenario_argument.hpp"
 #include "scenario_overrides.hpp"
@@ -65,6 +66,7 @@ int run_plan(const PlanOptions& o) {
   const Problem problem{make_objective(scenario, overrides), plan.spline};
   RunWatch watch(o.common);
   plan.request.control = &watch.control();
+  if (setup.time_limit > 0) plan.request.time_limit = plan_time_left(setup.time_limit);
   PlanResult result;
   watch.run([&] { result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request); });
 

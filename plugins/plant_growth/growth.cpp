@@ -53,9 +53,10 @@ GrowthParams derived_and_checked(const GrowthParams& p, const Scenario& scenario
 class Run {
  public:
   Run(const Scenario& scenario, const GrowthParams& params, const ObstacleModel& model,
-      const CubeLattice& lattice, Rng& rng)
+      const CubeLattice& lattice, Rng& rng, const std::function<bool()>& stop)
       : s_(scenario),
         p_(params),
+        stop_(stop),
         rng_(rng),
         model_(model),
         field_(model_, lattice, params.shadow_factor, params.danger_shadow) {}
@@ -67,7 +68,7 @@ class Run {
     add(start, kNoParent, 0, unit(s_.target - start));
     std::optional<std::size_t> reached;
     if ((s_.target - start).norm() <= kReached) reached = 0;
-    while (!reached && out.cycles < p_.max_cycles) {
+    while (!reached && out.cycles < p_.max_cycles && !(stop_ && stop_())) {
       if (!rank_buds()) break;  // every bud is dead: the run failed
       ++out.cycles;
       for (std::size_t b : growing_) {
@@ -192,6 +193,7 @@ class Run {
 
   const Scenario& s_;
   const GrowthParams& p_;
+  const std::function<bool()>& stop_;
   Rng& rng_;
   const ObstacleModel& model_;
   LightField field_;
@@ -212,7 +214,7 @@ Grower::Grower(const Scenario& scenario, const GrowthParams& params)
 GrowthOutcome Grower::grow(Rng& rng, std::size_t max_cycles) const {
   GrowthParams params = params_;
   if (max_cycles > 0) params.max_cycles = std::min(params.max_cycles, max_cycles);
-  return Run(scenario_, params, model_, lattice_, rng).run();
+  return Run(scenario_, params, model_, lattice_, rng, stop_).run();
 }
 
 GrowthOutcome Grower::grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles) const {
@@ -227,7 +229,7 @@ GrowthOutcome Grower::grow_through(Rng& rng, const Vec3& patch, std::size_t max_
     leg.start = from;
     leg.target = to;
     const ObstacleModel model(leg, params.threat_sphere);
-    const GrowthOutcome part = Run(leg, params, model, lattice_, rng).run();
+    const GrowthOutcome part = Run(leg, params, model, lattice_, rng, stop_).run();
     out.cycles += part.cycles;
     out.nodes += part.nodes;
     out.light_evaluations += part.light_evaluations;

@@ -4,6 +4,7 @@
 // one reaches it; the path is read back through the parents. Smoothing, scoring and the
 // iterations of §III-D/Fig. 7 are the seeder's job (plant_growth_seeder.cpp), not this file's.
 #include <cstddef>
+#include <functional>
 #include <optional>
 
 #include "plant_growth/cube_lattice.hpp"
@@ -77,6 +78,10 @@ class Grower {
   // the start to the patch, then one from the patch on to the target, each a run of its own with
   // at most max_cycles cycles (when not 0). The path is the two joined; nullopt when either fails.
   GrowthOutcome grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles = 0) const;
+  // Asked once per growth cycle of every run; true ends the run there, without a path (the
+  // seeder's time budget or a stop request: a run on a large scene may take longer than either
+  // may wait). Thread-safe, since runs grow in parallel. Unset: runs end by their own rules.
+  void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
   // Whether a node may stand at p (ObstacleModel::free_point).
   bool free_point(const Vec3& p) const { return model_.free_point(p); }
   // The parameters the runs use: the given ones with the derived lengths filled in.
@@ -87,6 +92,7 @@ class Grower {
   GrowthParams params_;
   ObstacleModel model_;
   CubeLattice lattice_;
+  std::function<bool()> stop_;
 };
 
 }  // namespace sprout::plant_growth

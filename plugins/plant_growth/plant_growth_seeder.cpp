@@ -140,7 +140,10 @@ SeedResult PlantGrowthSeeder::seed(const Problem& problem, const SeedRequest& re
   SeedRecorder recorder(problem, request,
                         strategies_.multi_objective ? Ranking::cost : Ranking::length);
   Rng rng(request.seed);
-  const Grower grower(s, growth_);
+  Grower grower(s, growth_);
+  // A run on a large scene can outlast the time budget: it ends there (the round's other runs
+  // too), not at the round's end.
+  grower.set_stop([&recorder] { return recorder.out_of_time(); });
   const auto may_stand = [&grower](const Vec3& p) { return grower.free_point(p); };
   std::size_t longest_in_light = 0;
   const std::size_t k = std::max<std::size_t>(1, request.candidates);

@@ -65,6 +65,11 @@ bool SeedRecorder::may_continue() {
   return true;
 }
 
+bool SeedRecorder::out_of_time() const {
+  const double seconds = request_.budget.seconds;
+  return (seconds > 0 && elapsed() >= seconds) || stop_requested(request_.control);
+}
+
 std::size_t SeedRecorder::iterations_left() const {
   const std::size_t cap = request_.budget.iterations;
   return iterations_ < cap ? cap - iterations_ : 0;

@@ -20,6 +20,10 @@ class SeedRecorder {
 
   // True while another iteration may start.
   bool may_continue();
+  // True once the time budget is spent or a stop is requested: for work inside an iteration
+  // that may take long (a growth run on a large scene). Thread-safe; may_continue() then ends
+  // the seeding and says why.
+  bool out_of_time() const;
   // Call once per completed iteration: appends the best Z so far to the history.
   void end_iteration();
 
