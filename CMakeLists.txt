@@ -47,6 +47,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
 find_package(CLI11 REQUIRED)
+# Header-only: Boost.Geometry's R-tree indexes the threats (lib/sprout/scenario/threat_index.cpp).
+find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(plugins)

@@ -1,7 +1,8 @@
 # The library, one folder per stage of the pipeline (docs/architecture.md). A stage includes only
 # the stages below it; tests/test_architecture.cpp reads the includes and holds every file to that.
 #
-#   sprout::core      base/, scenario/, path/, objective/: the model and the objective; Eigen only
+#   sprout::core      base/, scenario/, path/, objective/: the model and the objective; Eigen
+#                     (and Boost.Geometry's headers inside scenario/threat_index.cpp)
 #   sprout::io        io/: scenario and path files, evaluations as JSON (nlohmann_json)
 #   sprout::pipeline  pipeline/, extension/, report/: seed -> refine -> accept, plugins, reports
 #   sprout::mission   mission/: ground-station files (GeographicLib)
@@ -43,6 +44,9 @@ endfunction()
 # (base/module_loader.cpp); both are part of the C library on Debian 12.
 sprout_stage_library(core STAGES base scenario path objective)
 target_link_libraries(sprout_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
+# Boost.Geometry's R-tree (scenario/threat_index.cpp): header-only and included by that file
+# alone, so the package needs Boost's headers at build time only.
+target_include_directories(sprout_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 
 sprout_stage_library(io STAGES io)
 target_link_libraries(sprout_io PUBLIC sprout::core nlohmann_json::nlohmann_json)

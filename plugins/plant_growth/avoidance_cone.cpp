@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sprout/scenario/threat_index.hpp"
+
 namespace sprout::plant_growth {
 namespace {
 
@@ -36,7 +38,10 @@ std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3
   const auto& zones = model.scenario().zones;
   std::optional<AvoidanceCone> best;
   double best_gap = std::numeric_limits<double>::infinity();
-  for (std::size_t o = 0; o < zones.size(); ++o) {
+  // Only a zone whose danger radius holds the bud counts; in threat order, as ties go to the first.
+  thread_local std::vector<std::size_t> near;
+  threats_near(model.scenario(), bud, bud, 0.0, near);
+  for (const std::size_t o : near) {
     const ThreatZone& zone = zones[o];
     double l = 0;
     if (!zone.distance(bud, l) || l > zone.radii.danger) continue;  // eq. 19: |L_uo| <= L_safe

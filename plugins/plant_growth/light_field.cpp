@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sprout/path/check_nodes.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout::plant_growth {
 namespace {
@@ -124,10 +125,13 @@ void LightField::illuminate(const Vec3& bud) {
   // Every cube centre lies within radius_ of the bud, and the distance from a threat to the line
   // of sight x -> T moves by at most |x - b| when x moves: a zone farther than radius_ beyond its
   // radius can neither contain nor shadow any cube, and is skipped for the whole field.
+  // One query serves the three lists: each asks for less than the box from the bud to the target
+  // widened by radius_ (threat_index.hpp), and keeps threat order.
   near_zones_.clear();
   shadow_zones_.clear();
   danger_zones_.clear();
-  for (std::size_t o = 0; o < s.zones.size(); ++o) {
+  threats_near(s, bud, target, radius_, candidates_);
+  for (const std::size_t o : candidates_) {
     const ThreatZone& zone = s.zones[o];
     const double r = model_->radius(o);
     Vec3 w = zone.center - bud;

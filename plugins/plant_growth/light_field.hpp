@@ -100,6 +100,7 @@ class LightField {
   std::size_t evaluations_ = 0;
   // Zones that may contain or shadow some cube of the current bud (a bounding test per bud).
   std::vector<std::size_t> near_zones_, shadow_zones_, danger_zones_;
+  std::vector<std::size_t> candidates_;  // the index's answer for this bud
   bool danger_shadow_ = false;
 };
 

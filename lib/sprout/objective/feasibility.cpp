@@ -10,6 +10,7 @@
 #include "sprout/objective/standard_terms.hpp"
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/path/path_angles.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout {
 namespace {
@@ -73,24 +74,39 @@ void check_waypoints(const Scenario& s, const Waypoints& path, std::vector<Viola
   }
 }
 
+// Where the minimum clearance search starts on a segment while no clearance is known yet, m.
+constexpr double kFirstClearanceReach = 100;
+
 // Threat collisions (eq. 7's l_k <= R) and the minimum clearance l_k - R_hard over all nodes.
+// A (segment, threat) pair is skipped when it can neither collide nor lower the minimum found so
+// far; the index leaves out the threats farther than that minimum (threat_index.hpp), which the
+// plain loop would skip too. Until a clearance is known the reach grows until one is found or
+// every threat is in; a wider pass takes no notes, since the pairs that collide were all in the
+// first.
 double check_threats(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
   double min_clearance = kInfinity;
+  thread_local std::vector<std::size_t> near;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
-    for (std::size_t o = 0; o < s.zones.size(); ++o) {
-      const auto& zone = s.zones[o];
-      const double hard = zone.radii.hard;
-      // Skip a pair that can neither collide nor lower the minimum.
-      const double bound = segment_distance_lower_bound(zone, path[j], path[j + 1]) - hard;
-      if (bound > 0 && bound >= min_clearance) continue;
-      for (std::size_t k = 0; k <= seg.m; ++k) {
-        const Vec3 d = seg.node(k);
-        double l = 0;
-        if (!zone.distance(d, l)) continue;
-        min_clearance = std::min(min_clearance, l - hard);
-        if (l <= hard) note(out, ViolationKind::threat_collision, o, j, d, hard - l);
+    double reach = min_clearance < kInfinity ? std::max(min_clearance, 0.0) : kFirstClearanceReach;
+    for (bool first = true;; first = false) {
+      threats_near(s, path[j], path[j + 1], reach, near);
+      for (const std::size_t o : near) {
+        const auto& zone = s.zones[o];
+        const double hard = zone.radii.hard;
+        // Skip a pair that can neither collide nor lower the minimum.
+        const double bound = segment_distance_lower_bound(zone, path[j], path[j + 1]) - hard;
+        if (bound > 0 && bound >= min_clearance) continue;
+        for (std::size_t k = 0; k <= seg.m; ++k) {
+          const Vec3 d = seg.node(k);
+          double l = 0;
+          if (!zone.distance(d, l)) continue;
+          min_clearance = std::min(min_clearance, l - hard);
+          if (first && l <= hard) note(out, ViolationKind::threat_collision, o, j, d, hard - l);
+        }
       }
+      if (min_clearance <= reach || near.size() == s.zones.size()) break;
+      reach *= 4;
     }
   }
   return min_clearance;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sprout/path/check_nodes.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout {
 namespace {
@@ -80,10 +81,13 @@ class SegmentPenalty {
 double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* grad) {
   double total = waypoint_penalty(s, path, grad);
   const double r_u = s.uav.safe_radius;
+  thread_local std::vector<std::size_t> near;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
     SegmentPenalty segment(seg);
-    for (const auto& zone : s.zones) {
+    threats_near(s, path[j], path[j + 1], 0.0, near);  // l < R_hard only, in threat order
+    for (const std::size_t o : near) {
+      const ThreatZone& zone = s.zones[o];
       const double hard = zone.radii.hard;
       if (segment_distance_lower_bound(zone, path[j], path[j + 1]) >= hard) continue;
       for (std::size_t k = 0; k <= seg.m; ++k) {

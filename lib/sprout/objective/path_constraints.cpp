@@ -9,6 +9,7 @@
 #include "sprout/base/constants.hpp"
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/path/path_angles.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout {
 namespace {
@@ -47,14 +48,21 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
     throw std::invalid_argument("PathConstraints: active_near must have one point per waypoint");
   }
   const std::size_t segments = n - 1;
+  std::vector<std::size_t> candidates;
   for (std::size_t j = 0; j < segments; ++j) {
-    for (std::size_t o = 0; o < s.zones.size(); ++o) {
-      if (!options_.active_near.empty()) {
-        const auto& near = options_.active_near;
-        const double gap =
-            segment_distance_lower_bound(s.zones[o], near[j], near[j + 1]) - s.zones[o].radii.hard;
-        if (gap > options_.threat_activation) continue;
+    if (options_.active_near.empty()) {
+      for (std::size_t o = 0; o < s.zones.size(); ++o) {
+        info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
       }
+      continue;
+    }
+    // The index leaves out threats beyond threat_activation of their radii (threat_index.hpp).
+    const auto& near = options_.active_near;
+    threats_near(s, near[j], near[j + 1], options_.threat_activation, candidates);
+    for (const std::size_t o : candidates) {
+      const double gap =
+          segment_distance_lower_bound(s.zones[o], near[j], near[j + 1]) - s.zones[o].radii.hard;
+      if (gap > options_.threat_activation) continue;
       info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
     }
   }

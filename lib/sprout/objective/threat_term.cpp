@@ -4,15 +4,20 @@
 #include "sprout/base/smooth.hpp"
 #include "sprout/objective/standard_terms.hpp"
 #include "sprout/path/check_nodes.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout {
 
 double ThreatTerm::value(const Scenario& s, const Waypoints& path) const {
   const double step = s.evaluation.threat_step;
   double total = 0;
+  thread_local std::vector<std::size_t> near;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], step);
-    for (const auto& zone : s.zones) {
+    // Only a zone whose danger radius reaches the segment pays (l < L); in threat order.
+    threats_near(s, path[j], path[j + 1], 0.0, near);
+    for (const std::size_t o : near) {
+      const ThreatZone& zone = s.zones[o];
       const double L = zone.radii.danger;
       if (segment_distance_lower_bound(zone, path[j], path[j + 1]) >= L) continue;
       std::size_t first = 0, last = 0;
@@ -45,10 +50,14 @@ double ThreatTerm::surrogate(const Scenario& s, const Waypoints& path, Waypoints
   const double tau = options_.threat_smoothing;
   const double inv_v = 1.0 / s.uav.speed;
   double total = 0;
+  thread_local std::vector<std::size_t> near;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], step);
     const double inv_m = 1.0 / static_cast<double>(seg.m);
-    for (const auto& zone : s.zones) {
+    // The blends reach tau beyond L (l < L + tau); in threat order.
+    threats_near(s, path[j], path[j + 1], tau, near);
+    for (const std::size_t o : near) {
+      const ThreatZone& zone = s.zones[o];
       const double L = zone.radii.danger;
       if (segment_distance_lower_bound(zone, path[j], path[j + 1]) >= L + tau) continue;
       double weighted_sum = 0;  // sum of c_k F(l_k), c_k = 1/2 at the ends, 1 inside

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sprout/path/check_nodes.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout {
 
@@ -14,9 +15,12 @@ ObstacleModel::ObstacleModel(const Scenario& scenario, bool threat_sphere) : sce
   }
 }
 
+// radius(o) is R_o or R_hard, within the index's extent: the threats it leaves out are clear.
 bool ObstacleModel::in_threat(const Vec3& p) const {
   const auto& zones = scenario_->zones;
-  for (std::size_t o = 0; o < zones.size(); ++o) {
+  thread_local std::vector<std::size_t> near;
+  threats_near(*scenario_, p, p, 0.0, near);
+  for (const std::size_t o : near) {
     double l = 0;
     if (zones[o].distance(p, l) && l <= radius_[o]) return true;
   }
@@ -38,7 +42,9 @@ bool ObstacleModel::segment_clear(const Vec3& a, const Vec3& b) const {
   // The same check nodes as assess_safety (cost-model §3), so that a path this run accepts is
   // feasible under its own radius node by node.
   const SegmentNodes seg(a, b, s.evaluation.threat_step);
-  for (std::size_t o = 0; o < s.zones.size(); ++o) {
+  thread_local std::vector<std::size_t> near;
+  threats_near(s, a, b, 0.0, near);
+  for (const std::size_t o : near) {
     const ThreatZone& zone = s.zones[o];
     if (segment_distance_lower_bound(zone, a, b) > radius_[o]) continue;
     for (std::size_t k = 0; k <= seg.m; ++k) {
@@ -81,7 +87,9 @@ bool ObstacleModel::occludes(std::size_t o, const Vec3& a, const Vec3& b) const 
 }
 
 bool ObstacleModel::occluded(const Vec3& a, const Vec3& b) const {
-  for (std::size_t o = 0; o < radius_.size(); ++o) {
+  thread_local std::vector<std::size_t> near;
+  threats_near(*scenario_, a, b, 0.0, near);
+  for (const std::size_t o : near) {
     if (occludes(o, a, b)) return true;
   }
   return false;

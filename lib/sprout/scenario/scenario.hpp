@@ -15,6 +15,8 @@
 
 namespace sprout {
 
+class ThreatIndex;  // threat_index.hpp
+
 struct Bounds {
   Vec3 min{0, 0, 0};
   Vec3 max{1045, 879, 400};
@@ -86,6 +88,8 @@ struct Scenario {
 
   // Derived when the scenario is built (build_derived); read-only afterwards.
   std::vector<ThreatZone> zones;
+  // The zones' spatial index (threat_index.hpp); shared by copies, which have the same zones.
+  std::shared_ptr<const ThreatIndex> threat_index;
   std::shared_ptr<const HeightField> terrain;  // null when the scenario has no terrain
 
   // Terrain height under (x, y), 0 without terrain.
@@ -100,8 +104,8 @@ struct Scenario {
 // one. Runs before build_derived so that a bad terrain spec is refused before it is generated.
 void validate_fields(const Scenario& scenario);
 
-// Fills zones (derived radii) and loads or generates the terrain. Throws InputError on a terrain
-// that cannot be read.
+// Fills zones (derived radii) and their index, and loads or generates the terrain. Throws
+// InputError on a terrain that cannot be read.
 void build_derived(Scenario& scenario);
 
 // validate_fields, then the endpoints against the box, the altitude band, the threats and the

@@ -1,0 +1,90 @@
+#include "sprout/scenario/threat_index.hpp"
+
+#include <algorithm>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/point.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <cmath>
+#include <iterator>
+#include <numeric>
+#include <utility>
+
+namespace sprout {
+namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using IndexPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using IndexBox = bg::model::box<IndexPoint>;
+using IndexEntry = std::pair<IndexBox, std::size_t>;
+
+// A threat's box is padded by this share of its extent (and a micrometre), so that round-off in
+// a caller's distance can never reach a threat the box test left out.
+constexpr double kRelativePad = 1e-9;
+constexpr double kAbsolutePad = 1e-6;
+
+void fill_all(std::size_t n, std::vector<std::size_t>& out) {
+  out.resize(n);
+  std::iota(out.begin(), out.end(), std::size_t{0});
+}
+
+}  // namespace
+
+// The threats' horizontal boxes only: a threat's z extent (a sphere's, a cylinder's limits) is
+// left to the callers' exact tests. Maps are far wider than they are tall, so height would prune
+// little, and an endless cylinder would need infinite coordinates.
+struct ThreatIndex::Tree {
+  bgi::rtree<IndexEntry, bgi::rstar<16>> tree;
+};
+
+double ThreatIndex::extent(const ThreatZone& zone) {
+  return std::max({zone.radii.danger, zone.radii.hard, zone.obstacle_radius});
+}
+
+ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed)
+    : size_(zones.size()) {
+  if (zones.size() < min_indexed) return;
+  std::vector<IndexEntry> entries;
+  entries.reserve(zones.size());
+  for (std::size_t o = 0; o < zones.size(); ++o) {
+    const ThreatZone& zone = zones[o];
+    const double e = extent(zone) * (1 + kRelativePad) + kAbsolutePad;
+    const double x = zone.center.x(), y = zone.center.y();
+    entries.emplace_back(IndexBox({x - e, y - e}, {x + e, y + e}), o);
+  }
+  auto tree = std::make_unique<Tree>();
+  tree->tree = decltype(tree->tree)(entries.begin(), entries.end());  // packed (bulk) loading
+  tree_ = std::move(tree);
+}
+
+ThreatIndex::~ThreatIndex() = default;
+
+void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
+                       std::vector<std::size_t>& out) const {
+  out.clear();
+  const bool finite = a.head<2>().allFinite() && b.head<2>().allFinite() && std::isfinite(margin);
+  if (!tree_ || !finite) {
+    fill_all(size_, out);
+    return;
+  }
+  const double m = std::max(margin, 0.0);
+  const IndexBox query({std::min(a.x(), b.x()) - m, std::min(a.y(), b.y()) - m},
+                       {std::max(a.x(), b.x()) + m, std::max(a.y(), b.y()) + m});
+  for (auto it = tree_->tree.qbegin(bgi::intersects(query)); it != tree_->tree.qend(); ++it) {
+    out.push_back(it->second);
+  }
+  // The tree's order is its own; callers sum in threat order, as the plain loop does.
+  std::sort(out.begin(), out.end());
+}
+
+void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,
+                  std::vector<std::size_t>& out) {
+  const ThreatIndex* index = s.threat_index.get();
+  if (index && index->size() == s.zones.size()) {
+    index->near(a, b, margin, out);
+  } else {
+    fill_all(s.zones.size(), out);
+  }
+}
+
+}  // namespace sprout

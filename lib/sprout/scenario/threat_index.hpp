@@ -1,0 +1,54 @@
+#pragma once
+// Which threats are near a point or a segment: an R-tree over the threats' horizontal extents, so
+// that a question about one segment costs log(threats) instead of a pass over all of them. Every
+// query returns a superset of the threats that can matter, in ascending index order, and callers
+// keep their exact test and their order of summation: the answers are those of the plain loop.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "sprout/base/types.hpp"
+#include "sprout/scenario/scenario.hpp"
+#include "sprout/scenario/threat.hpp"
+
+namespace sprout {
+
+class ThreatIndex {
+ public:
+  // Below this many threats a query returns every threat: the plain loop is faster there.
+  // Measured with sprout_bench_scaling's exact evaluation on the paper terrain (2026-12-18): at
+  // 10 threats the indexed evaluation took 1.1x the plain one, at 25 0.8x.
+  static constexpr std::size_t kMinIndexed = 16;
+
+  explicit ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed = kMinIndexed);
+  ~ThreatIndex();
+  ThreatIndex(const ThreatIndex&) = delete;
+  ThreatIndex& operator=(const ThreatIndex&) = delete;
+
+  // The number of threats indexed (the zones it was built from).
+  std::size_t size() const { return size_; }
+  // Whether queries go through the tree (false: below min_indexed, every threat is returned).
+  bool indexed() const { return tree_ != nullptr; }
+
+  // Fills `out` (ascending) with the threats whose extent comes within `margin`, horizontally, of
+  // the axis-aligned box spanned by a and b. A threat left out is farther than extent(zone) +
+  // margin horizontally from every point of that box, so every distance l it measures there (a
+  // sphere's 3-D one too) exceeds each of its radii by more than margin. A non-finite corner or
+  // margin returns every threat. Safe to call from many threads at once.
+  void near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out) const;
+
+  // The largest radius any test asks of the zone: danger L, hard R_hard or obstacle R_o.
+  static double extent(const ThreatZone& zone);
+
+ private:
+  struct Tree;
+  std::unique_ptr<const Tree> tree_;
+  std::size_t size_;
+};
+
+// The threats of s near the box spanned by a and b (ThreatIndex::near), through s.threat_index
+// when it indexes s.zones, else every threat (a scenario built by hand, or with its zones changed).
+void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,
+                  std::vector<std::size_t>& out);
+
+}  // namespace sprout
