@@ -49,6 +49,13 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_compile_definitions(sprout_bench_plant_growth PRIVATE
                              SPROUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(SPROUT_BUILD_BENCHMARKS)
+  # Runs `sprout plan` as a user does, in a process of its own, for its wall time and peak size.
+  add_executable(sprout_bench_scaling bench/scaling_bench.cpp)
+  target_link_libraries(sprout_bench_scaling PRIVATE sprout::io sprout_warnings)
+  target_compile_definitions(sprout_bench_scaling PRIVATE SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
+  add_dependencies(sprout_bench_scaling sprout)
+endif()
 
 # Wall-time limits, measured from outside: a separate binary that CTest runs alone (RUN_SERIAL),
 # because a timing needs the cores to itself. Not built under the sanitizers, whose slowdown is

@@ -101,6 +101,14 @@ double box_distance(const Vec3& c, const Vec3& a, const Vec3& b) {
   return std::hypot(dx, dy);
 }
 
+// The horizontal distance from (x, y) of c to the segment a-b.
+double segment_distance(const Vec3& c, const Vec3& a, const Vec3& b) {
+  const Vec2 d = (b - a).head<2>(), w = (c - a).head<2>();
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? std::clamp(w.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (w - t * d).norm();
+}
+
 void check_same_violations(const std::vector<Violation>& a, const std::vector<Violation>& b) {
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -127,19 +135,22 @@ TEST_CASE("threat index: a query holds every threat within reach and none far be
     std::vector<std::size_t> near;
     for (int q = 0; q < 200; ++q) {
       const Vec3 a(rng.uniform(-100, kSide + 100), rng.uniform(-100, kSide + 100), 200);
-      const Vec3 b = q % 3 == 0 ? a : a + Vec3(rng.normal(), rng.normal(), 0) * 150;
+      // Points, short segments, and lines across the map (asked about piece by piece).
+      const Vec3 b = q % 3 == 0   ? a
+                     : q % 3 == 1 ? Vec3(a + Vec3(rng.normal(), rng.normal(), 0) * 150)
+                                  : Vec3(rng.uniform(0, kSide), rng.uniform(0, kSide), 100);
       const double margin = q % 4 == 0 ? 0.0 : rng.uniform(0, 120);
       CAPTURE(q);
       threats_near(*s, a, b, margin, near);
       CHECK(std::is_sorted(near.begin(), near.end()));
       CHECK(std::adjacent_find(near.begin(), near.end()) == near.end());
       for (std::size_t o = 0; o < s->zones.size(); ++o) {
-        const double gap =
-            box_distance(s->zones[o].center, a, b) - ThreatIndex::extent(s->zones[o]);
+        const double e = ThreatIndex::extent(s->zones[o]);
         const bool found = std::binary_search(near.begin(), near.end(), o);
-        // Within reach: always found. Far beyond it (the box test is square, hence sqrt 2): never.
-        if (gap <= margin) CHECK(found);
-        if (gap > std::sqrt(2.0) * (margin + ThreatIndex::extent(s->zones[o])) + 1) {
+        // Within reach of the segment: always found. Far beyond the box it spans: never (the
+        // boxes are square, hence sqrt 2).
+        if (segment_distance(s->zones[o].center, a, b) - e <= margin) CHECK(found);
+        if (box_distance(s->zones[o].center, a, b) > std::sqrt(2.0) * (margin + e) + 1) {
           CHECK_FALSE(found);
         }
       }

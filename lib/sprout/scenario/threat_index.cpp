@@ -51,6 +51,7 @@ ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_i
     const double e = extent(zone) * (1 + kRelativePad) + kAbsolutePad;
     const double x = zone.center.x(), y = zone.center.y();
     entries.emplace_back(IndexBox({x - e, y - e}, {x + e, y + e}), o);
+    widest_ = std::max(widest_, e);
   }
   auto tree = std::make_unique<Tree>();
   tree->tree = decltype(tree->tree)(entries.begin(), entries.end());  // packed (bulk) loading
@@ -58,6 +59,12 @@ ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_i
 }
 
 ThreatIndex::~ThreatIndex() = default;
+
+// A long segment is asked about piece by piece, each piece's box no longer than this many times
+// the widest reach, so that a line across the map meets the threats along it, not those of the
+// whole box it spans; at most kMaxPieces pieces.
+constexpr double kPieceReaches = 4;
+constexpr std::size_t kMaxPieces = 256;
 
 void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
                        std::vector<std::size_t>& out) const {
@@ -68,13 +75,25 @@ void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
     return;
   }
   const double m = std::max(margin, 0.0);
-  const IndexBox query({std::min(a.x(), b.x()) - m, std::min(a.y(), b.y()) - m},
-                       {std::max(a.x(), b.x()) + m, std::max(a.y(), b.y()) + m});
-  for (auto it = tree_->tree.qbegin(bgi::intersects(query)); it != tree_->tree.qend(); ++it) {
-    out.push_back(it->second);
+  const double length = (b - a).head<2>().norm();
+  const double piece = kPieceReaches * (m + widest_);
+  const std::size_t pieces =
+      piece > 0 ? std::min(kMaxPieces, static_cast<std::size_t>(std::ceil(length / piece))) : 1;
+  for (std::size_t i = 0; i < std::max<std::size_t>(pieces, 1); ++i) {
+    // Each piece's box holds its stretch of the segment; together they hold all of it.
+    const double t0 = pieces > 1 ? static_cast<double>(i) / static_cast<double>(pieces) : 0.0;
+    const double t1 = pieces > 1 ? static_cast<double>(i + 1) / static_cast<double>(pieces) : 1.0;
+    const Vec3 p = i == 0 ? a : Vec3(a + t0 * (b - a));
+    const Vec3 q = i + 1 >= pieces ? b : Vec3(a + t1 * (b - a));
+    const IndexBox query({std::min(p.x(), q.x()) - m, std::min(p.y(), q.y()) - m},
+                         {std::max(p.x(), q.x()) + m, std::max(p.y(), q.y()) + m});
+    for (auto it = tree_->tree.qbegin(bgi::intersects(query)); it != tree_->tree.qend(); ++it) {
+      out.push_back(it->second);
+    }
   }
   // The tree's order is its own; callers sum in threat order, as the plain loop does.
   std::sort(out.begin(), out.end());
+  if (pieces > 1) out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,

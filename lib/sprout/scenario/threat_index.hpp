@@ -15,10 +15,10 @@ namespace sprout {
 
 class ThreatIndex {
  public:
-  // Below this many threats a query returns every threat: the plain loop is faster there.
-  // Measured with sprout_bench_scaling's exact evaluation on the paper terrain (2026-12-18): at
-  // 10 threats the indexed evaluation took 1.1x the plain one, at 25 0.8x.
-  static constexpr std::size_t kMinIndexed = 16;
+  // Below this many threats a query returns every threat: the plain loop is as fast there.
+  // Measured by `sprout_bench_scaling --threshold` (one exact evaluation, 1 km map, 2026-12-18):
+  // the tree took 1.08x the plain loop's time at 4 threats, 0.93x at 8, 0.72x at 16.
+  static constexpr std::size_t kMinIndexed = 8;
 
   explicit ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed = kMinIndexed);
   ~ThreatIndex();
@@ -30,11 +30,12 @@ class ThreatIndex {
   // Whether queries go through the tree (false: below min_indexed, every threat is returned).
   bool indexed() const { return tree_ != nullptr; }
 
-  // Fills `out` (ascending) with the threats whose extent comes within `margin`, horizontally, of
-  // the axis-aligned box spanned by a and b. A threat left out is farther than extent(zone) +
-  // margin horizontally from every point of that box, so every distance l it measures there (a
-  // sphere's 3-D one too) exceeds each of its radii by more than margin. A non-finite corner or
-  // margin returns every threat. Safe to call from many threads at once.
+  // Fills `out` (ascending, each once) with the threats whose extent comes within `margin`,
+  // horizontally, of the segment from a to b (a = b: a point): those that meet the box it spans
+  // widened by margin, a long segment asking piece by piece. A threat left out is farther than
+  // extent(zone) + margin horizontally from every point of the segment, so every distance l it
+  // measures there (a sphere's 3-D one too) exceeds each of its radii by more than margin. A
+  // non-finite end or margin returns every threat. Safe to call from many threads at once.
   void near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out) const;
 
   // The largest radius any test asks of the zone: danger L, hard R_hard or obstacle R_o.
@@ -44,6 +45,7 @@ class ThreatIndex {
   struct Tree;
   std::unique_ptr<const Tree> tree_;
   std::size_t size_;
+  double widest_ = 0;  // the largest padded extent
 };
 
 // The threats of s near the box spanned by a and b (ThreatIndex::near), through s.threat_index
