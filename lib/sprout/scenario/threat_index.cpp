@@ -23,6 +23,12 @@ using IndexEntry = std::pair<IndexBox, std::size_t>;
 constexpr double kRelativePad = 1e-9;
 constexpr double kAbsolutePad = 1e-6;
 
+// A long segment is asked about piece by piece, each piece's box no longer than this many times
+// the widest reach, so that a line across the map meets the threats along it, not those of the
+// whole box it spans; at most kMaxPieces pieces.
+constexpr double kPieceReaches = 4;
+constexpr std::size_t kMaxPieces = 256;
+
 void fill_all(std::size_t n, std::vector<std::size_t>& out) {
   out.resize(n);
   std::iota(out.begin(), out.end(), std::size_t{0});
@@ -59,12 +65,6 @@ ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_i
 }
 
 ThreatIndex::~ThreatIndex() = default;
-
-// A long segment is asked about piece by piece, each piece's box no longer than this many times
-// the widest reach, so that a line across the map meets the threats along it, not those of the
-// whole box it spans; at most kMaxPieces pieces.
-constexpr double kPieceReaches = 4;
-constexpr std::size_t kMaxPieces = 256;
 
 void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
                        std::vector<std::size_t>& out) const {
