@@ -15,6 +15,7 @@
 #include "sprout/objective/feasibility_penalty.hpp"
 #include "sprout/objective/objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
+#include "sprout/path/clearance_push.hpp"
 #include "sprout/path/obstacle_model.hpp"
 #include "sprout/scenario/threat_index.hpp"
 
@@ -206,6 +207,21 @@ TEST_CASE("threat index: the refiners' reduced constraint set is unchanged") {
         CHECK(a.info()[c].kind == b.info()[c].kind);
         CHECK(a.info()[c].index == b.info()[c].index);
         CHECK(a.info()[c].threat == b.info()[c].threat);
+      }
+    }
+  }
+}
+
+TEST_CASE("threat index: the smoothing's push out of the threats is unchanged") {
+  for (const std::size_t count : kCounts) {
+    CAPTURE(count);
+    const auto s = indexed_scene(count, 250 + count);
+    const auto plain = without_index(*s);
+    Rng rng(count + 6);
+    for (const Waypoints& path : random_paths(*s, 8, rng)) {
+      for (const double margin : {0.0, 5.0, 80.0}) {
+        CAPTURE(margin);
+        CHECK(push_clear(*s, path, margin) == push_clear(*plain, path, margin));
       }
     }
   }

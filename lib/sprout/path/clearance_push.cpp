@@ -1,17 +1,53 @@
 #include "sprout/path/clearance_push.hpp"
 
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "sprout/scenario/threat_index.hpp"
+
 namespace sprout {
 
+namespace {
+
+// How far the pushes of one point may carry it before the threats near where it started no
+// longer hold all that can push it, m.
+constexpr double kPushReach = 50;
+
+// Pushes p out of the zones in `order`, in that order; returns how far it went in all.
+double push_out(const Scenario& scenario, const std::vector<std::size_t>& order, double margin,
+                Vec3& p) {
+  double moved = 0;
+  for (const std::size_t o : order) {
+    const ThreatZone& zone = scenario.zones[o];
+    double l = 0;
+    const double wanted = zone.radii.hard + margin;
+    if (!zone.distance(p, l) || l >= wanted || l <= 0) continue;
+    Vec3 out = p - zone.center;
+    if (zone.shape == ThreatShape::cylinder) out.z() = 0;
+    const Vec3 step = out * (wanted / l - 1);
+    p += step;
+    moved += step.norm();
+  }
+  return moved;
+}
+
+}  // namespace
+
+// Each push moves the point, so a later zone may reach it where it now is: the zones near its
+// start widened by kPushReach (threat_index.hpp) hold every push as long as the pushes carry it
+// less far than that; a point pushed farther is pushed again against every zone.
 Waypoints push_clear(const Scenario& scenario, Waypoints points, double margin) {
+  thread_local std::vector<std::size_t> near, every;
   for (std::size_t i = 1; i + 1 < points.size(); ++i) {
     Vec3& p = points[i];
-    for (const ThreatZone& zone : scenario.zones) {
-      double l = 0;
-      const double wanted = zone.radii.hard + margin;
-      if (!zone.distance(p, l) || l >= wanted || l <= 0) continue;
-      Vec3 out = p - zone.center;
-      if (zone.shape == ThreatShape::cylinder) out.z() = 0;
-      p += out * (wanted / l - 1);
+    const Vec3 start = p;
+    threats_near(scenario, start, start, std::max(margin, 0.0) + kPushReach, near);
+    if (push_out(scenario, near, margin, p) > kPushReach && near.size() < scenario.zones.size()) {
+      p = start;
+      every.resize(scenario.zones.size());
+      std::iota(every.begin(), every.end(), std::size_t{0});
+      push_out(scenario, every, margin, p);
     }
     if (scenario.terrain) {
       const double floor = scenario.ground(p.x(), p.y()) + scenario.uav.safe_radius + margin;

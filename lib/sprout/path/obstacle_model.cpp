@@ -19,7 +19,7 @@ ObstacleModel::ObstacleModel(const Scenario& scenario, bool threat_sphere) : sce
 bool ObstacleModel::in_threat(const Vec3& p) const {
   const auto& zones = scenario_->zones;
   thread_local std::vector<std::size_t> near;
-  threats_near(*scenario_, p, p, 0.0, near);
+  threats_near(*scenario_, p, p, 0.0, near, false);  // any one decides: order is free
   for (const std::size_t o : near) {
     double l = 0;
     if (zones[o].distance(p, l) && l <= radius_[o]) return true;
@@ -43,7 +43,7 @@ bool ObstacleModel::segment_clear(const Vec3& a, const Vec3& b) const {
   // feasible under its own radius node by node.
   const SegmentNodes seg(a, b, s.evaluation.threat_step);
   thread_local std::vector<std::size_t> near;
-  threats_near(s, a, b, 0.0, near);
+  threats_near(s, a, b, 0.0, near, false);  // any one decides: order is free
   for (const std::size_t o : near) {
     const ThreatZone& zone = s.zones[o];
     if (segment_distance_lower_bound(zone, a, b) > radius_[o]) continue;
@@ -88,7 +88,7 @@ bool ObstacleModel::occludes(std::size_t o, const Vec3& a, const Vec3& b) const 
 
 bool ObstacleModel::occluded(const Vec3& a, const Vec3& b) const {
   thread_local std::vector<std::size_t> near;
-  threats_near(*scenario_, a, b, 0.0, near);
+  threats_near(*scenario_, a, b, 0.0, near, false);  // any one decides: order is free
   for (const std::size_t o : near) {
     if (occludes(o, a, b)) return true;
   }

@@ -66,8 +66,8 @@ ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_i
 
 ThreatIndex::~ThreatIndex() = default;
 
-void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
-                       std::vector<std::size_t>& out) const {
+void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out,
+                       bool ordered) const {
   out.clear();
   const bool finite = a.head<2>().allFinite() && b.head<2>().allFinite() && std::isfinite(margin);
   if (!tree_ || !finite) {
@@ -91,16 +91,17 @@ void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin,
       out.push_back(it->second);
     }
   }
+  if (!ordered) return;
   // The tree's order is its own; callers sum in threat order, as the plain loop does.
   std::sort(out.begin(), out.end());
   if (pieces > 1) out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,
-                  std::vector<std::size_t>& out) {
+                  std::vector<std::size_t>& out, bool ordered) {
   const ThreatIndex* index = s.threat_index.get();
   if (index && index->size() == s.zones.size()) {
-    index->near(a, b, margin, out);
+    index->near(a, b, margin, out, ordered);
   } else {
     fill_all(s.zones.size(), out);
   }

@@ -36,7 +36,10 @@ class ThreatIndex {
   // extent(zone) + margin horizontally from every point of the segment, so every distance l it
   // measures there (a sphere's 3-D one too) exceeds each of its radii by more than margin. A
   // non-finite end or margin returns every threat. Safe to call from many threads at once.
-  void near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out) const;
+  // Unordered: in the tree's order, a threat perhaps twice, for a caller that asks whether any
+  // threat does something (the sort is a quarter of a dense scene's seeding).
+  void near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out,
+            bool ordered = true) const;
 
   // The largest radius any test asks of the zone: danger L, hard R_hard or obstacle R_o.
   static double extent(const ThreatZone& zone);
@@ -51,6 +54,6 @@ class ThreatIndex {
 // The threats of s near the box spanned by a and b (ThreatIndex::near), through s.threat_index
 // when it indexes s.zones, else every threat (a scenario built by hand, or with its zones changed).
 void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,
-                  std::vector<std::size_t>& out);
+                  std::vector<std::size_t>& out, bool ordered = true);
 
 }  // namespace sprout
