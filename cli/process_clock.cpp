@@ -23,9 +23,9 @@ double seconds_since_process_start() {
 }
 
 double plan_time_left(double limit) {
-  // Writing the result JSON, figures and mission files and leaving main() took 5-40 ms on the
-  // paper's scenario and 1000 threats (scripts/time-limits): 2 % of the limit plus 20 ms covers
-  // it within the 5 % + 50 ms the limit promises.
+  // For writing the result JSON, figures and mission files and leaving main(). With this
+  // reserve scripts/time-limits measured every seeder and refiner at 10 and 1000 threats within
+  // T + 27 ms at T = 0.5, 1 and 5 s (docs/benchmarks.md), inside the 5 % + 50 ms promised.
   const double reserve = 0.02 * limit + 0.020;
   return std::max(limit - seconds_since_process_start() - reserve, 1e-3);
 }
