@@ -12,6 +12,8 @@ if(TARGET sprout_gdal)
   get_target_property(SPROUT_GDAL_FUZZ_SOURCES sprout_gdal SOURCES)
   list(APPEND SPROUT_CORE_FUZZ_SOURCES ${SPROUT_GDAL_FUZZ_SOURCES})
 endif()
+# io/'s GPX reader links expat; lib/'s find_package is not seen from this folder.
+find_package(EXPAT REQUIRED)
 add_library(sprout_core_fuzz STATIC ${SPROUT_CORE_FUZZ_SOURCES})
 target_include_directories(sprout_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/lib)
 target_compile_options(sprout_core_fuzz PRIVATE ${SPROUT_FUZZ_FLAGS})
