@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,6 +44,20 @@ class BackgroundSprout {
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < until) {
       if (test::contains(stderr_text(), text)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+  // Waits until the progress line names run `n` or a later one (runs before it are made), at
+  // most `seconds`.
+  bool wait_for_run(std::size_t n, double seconds) const {
+    const std::regex run_number("run ([0-9]+)/");
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until) {
+      const std::string text = stderr_text();
+      for (std::sregex_iterator it(text.begin(), text.end(), run_number), end; it != end; ++it) {
+        if (std::stoul((*it)[1]) >= n) return true;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;
@@ -100,7 +115,8 @@ TEST_CASE("cli interrupt: a stopped bench writes the runs made, marked interrupt
   const std::string out = dir.file("bench").string();
   BackgroundSprout run(dir, {"bench", "paper", "--seeders", "pso", "--runs", "10000",
                              "--iterations", "5", "--progress", "--out", out});
-  REQUIRE(run.wait_for_stderr("sprout: run ", 60));
+  // Run 2 under way: run 1 is made (on a slow build one PSO run outlasts the first line).
+  REQUIRE(run.wait_for_run(2, 120));
   run.send(SIGINT);
   CHECK(run.wait() == 130);
   const auto report = test::parse_json(test::read_text(dir.file("bench/bench.json")));
