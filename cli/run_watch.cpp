@@ -4,13 +4,11 @@
 
 #include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
-#include <exception>
 #include <iostream>
-#include <mutex>
-#include <thread>
+
+#include "sprout/base/watched_work.hpp"
 
 namespace sprout::cli {
 namespace {
@@ -73,41 +71,21 @@ RunWatch::~RunWatch() {
   watched_control.store(nullptr);
 }
 
-int RunWatch::signal() const { return stop_signal; }
+int RunWatch::signal() const {
+  return stop_signal;
+}
 
 int RunWatch::exit_code(int otherwise) const {
   return stop_signal != 0 ? 128 + stop_signal : otherwise;
 }
 
 void RunWatch::run(const std::function<void()>& work) {
-  std::mutex mutex;
-  std::condition_variable finished;
-  bool done = false;
-  std::exception_ptr error;
-  std::thread worker([&] {
-    try {
-      work();
-    } catch (...) {
-      error = std::current_exception();
-    }
-    const std::lock_guard<std::mutex> lock(mutex);
-    done = true;
-    finished.notify_one();
-  });
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    // Woken at once when the work ends, so that watching costs a short command nothing.
-    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) {
-      if (enabled_) {
-        lock.unlock();
-        draw(false);
-        lock.lock();
-      }
-    }
+  WatchedWork running(work);
+  while (!running.wait_for(std::chrono::milliseconds(100))) {
+    if (enabled_) draw(false);
   }
-  worker.join();
-  if (enabled_) draw(true);
-  if (error) std::rethrow_exception(error);
+  if (enabled_) draw(true);  // the work has ended: its last news
+  running.finish();          // rethrows what it threw
 }
 
 void RunWatch::draw(bool final_line) {
@@ -144,8 +122,8 @@ void RunWatch::draw(bool final_line) {
   // The estimate: by runs done for a bench, by the stage's own steps for a plan.
   double left = -1;
   if (p.tasks > 0 && p.task_index > 0) {
-    left = elapsed / static_cast<double>(p.task_index) *
-           static_cast<double>(p.tasks - p.task_index);
+    left =
+        elapsed / static_cast<double>(p.task_index) * static_cast<double>(p.tasks - p.task_index);
   } else if (p.tasks == 0 && p.step > 0 && p.step < p.steps) {
     left = seconds_between(stage_started_, now) / static_cast<double>(p.step) *
            static_cast<double>(p.steps - p.step);

@@ -3,17 +3,14 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <optional>
-#include <thread>
 
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "library_words.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/run_control.hpp"
+#include "sprout/base/watched_work.hpp"
 #include "sprout/pipeline/plan_setup.hpp"
 #include "sprout/plugins/offered_seeders.hpp"
 #include "sprout/refine/builtin_refiners.hpp"
@@ -63,11 +60,7 @@ PlanResult watched_plan(const Problem& problem, const PlanAssembly& built,
   PlanRequest request = built.request;
   request.control = &control;
   PlanResult result;
-  std::exception_ptr plan_error;
   std::optional<py::error_already_set> callback_error;
-  std::mutex mutex;
-  std::condition_variable finished;
-  bool done = false;
   const auto started = std::chrono::steady_clock::now();
   std::size_t reports_seen = 0;
   const auto call_progress = [&] {
@@ -84,22 +77,13 @@ PlanResult watched_plan(const Problem& problem, const PlanAssembly& built,
       if (!e.matches(PyExc_KeyboardInterrupt)) callback_error.emplace(std::move(e));
     }
   };
-  std::thread worker([&] {
-    try {
-      result = plan_path(problem, *built.seeder, built.refiner.get(), request);
-    } catch (...) {
-      plan_error = std::current_exception();
-    }
-    const std::lock_guard<std::mutex> lock(mutex);
-    done = true;
-    finished.notify_one();
-  });
+  WatchedWork running(
+      [&] { result = plan_path(problem, *built.seeder, built.refiner.get(), request); });
   for (;;) {
     bool ended = false;
     {
       py::gil_scoped_release release;  // the plan touches no Python object
-      std::unique_lock<std::mutex> lock(mutex);
-      ended = finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; });
+      ended = running.wait_for(std::chrono::milliseconds(100));
     }
     if (ended) break;
     if (PyErr_CheckSignals() != 0) {  // a handler raised, e.g. KeyboardInterrupt for Ctrl-C
@@ -114,9 +98,8 @@ PlanResult watched_plan(const Problem& problem, const PlanAssembly& built,
     }
     call_progress();
   }
-  worker.join();
-  call_progress();  // the last news
-  if (plan_error) std::rethrow_exception(plan_error);
+  call_progress();   // the last news
+  running.finish();  // rethrows what the plan threw
   if (callback_error) throw std::move(*callback_error);
   return result;
 }
