@@ -88,10 +88,7 @@ inline void check_bad_input(const Run& r, const std::vector<std::string>& words)
   const auto lines = lines_of(r.err);
   REQUIRE(lines.size() == 1);
   CHECK(lines[0].rfind("sprout: error: ", 0) == 0);
-  for (const auto& w : words) {
-    CAPTURE(w);
-    CHECK(contains(lines[0], w));
-  }
+  check_holds_every_word(lines[0], words);
 }
 
 // --out FILE left nothing behind: neither the file nor its temporary sibling.

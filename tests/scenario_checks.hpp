@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "input_error_checks.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/scenario_io.hpp"
 #include "sprout/scenario/terrain_sources.hpp"
@@ -36,8 +37,8 @@ inline Scenario parse_text(const std::string& text, const std::filesystem::path&
   return parse_scenario(nlohmann::json::parse(text), base);
 }
 
-// One entry of the scenario refusal catalogue: the document, the field the error must name and words
-// its message must contain.
+// One entry of the scenario refusal catalogue: the document, the field the error must name and
+// words its message must contain.
 struct ScenarioRefusal {
   const char* document;
   const char* field;
@@ -47,21 +48,10 @@ struct ScenarioRefusal {
 inline void check_refused(const nlohmann::json& document, const std::string& field,
                           const std::vector<std::string>& words,
                           const std::filesystem::path& base = ".") {
-  try {
-    parse_scenario(document, base);
-    FAIL_CHECK("accepted, expected an InputError naming '" << field << "'");
-  } catch (const InputError& e) {
-    CHECK(e.field() == field);
-    const std::string what = e.what();
-    CAPTURE(what);
-    CHECK(contains(what, field));
-    for (const auto& w : words) {
-      CAPTURE(w);
-      CHECK(contains(what, w));
-    }
-  } catch (const std::exception& e) {
-    FAIL_CHECK("threw a non-InputError: " << std::string(e.what()));
-  }
+  // The message names the field too, not only InputError::field().
+  std::vector<std::string> expected = words;
+  expected.insert(expected.begin(), field);
+  check_input_error([&] { parse_scenario(document, base); }, field, expected);
 }
 
 inline void check_catalogue(const std::vector<ScenarioRefusal>& cases) {

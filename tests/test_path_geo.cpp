@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "input_error_checks.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/mission/geo_frame.hpp"
@@ -64,21 +65,10 @@ double total_of(const std::string& json_text) {
 void check_geo_refused(const std::string& text, const std::string& name,
                        const std::vector<std::string>& words) {
   const auto frame = origin_frame();
-  try {
-    const auto path = sprout::parse_path_text(text, name, nullptr, frame.get());
-    FAIL_CHECK("accepted a bad path file, " << path.size() << " points");
-  } catch (const sprout::InputError& e) {
-    const std::string what = e.what();
-    CAPTURE(what);
-    CHECK(e.field() == "path");
-    CHECK(contains(what, name));
-    for (const auto& w : words) {
-      CAPTURE(w);
-      CHECK(contains(what, w));
-    }
-  } catch (const std::exception& e) {
-    FAIL_CHECK("threw a non-InputError: " << std::string(e.what()));
-  }
+  std::vector<std::string> expected = words;
+  expected.insert(expected.begin(), name);
+  check_input_error([&] { sprout::parse_path_text(text, name, nullptr, frame.get()); }, "path",
+                    expected);
 }
 
 const char* kGpxHead = "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\">\n";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "input_error_checks.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/path_io.hpp"
 #include "sprout/io/scenario_io.hpp"
@@ -36,20 +37,7 @@ void check_three(const Waypoints& path) {
 // read_path_file must throw an InputError with this field whose message holds every word.
 void check_refused(const std::filesystem::path& file, const std::string& field,
                    const std::vector<std::string>& words) {
-  try {
-    const auto path = sprout::read_path_file(file);
-    FAIL_CHECK("accepted a bad path file, " << path.size() << " points");
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    CAPTURE(what);
-    CHECK(e.field() == field);
-    for (const auto& w : words) {
-      CAPTURE(w);
-      CHECK(contains(what, w));
-    }
-  } catch (const std::exception& e) {
-    FAIL_CHECK("threw a non-InputError: " << std::string(e.what()));
-  }
+  sprout::test::check_input_error([&] { sprout::read_path_file(file); }, field, words);
 }
 
 sprout::Scenario default_scenario() {

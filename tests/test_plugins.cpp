@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "input_error_checks.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/base/version.hpp"
 #include "sprout/extension/plugin_set.hpp"
@@ -23,19 +24,10 @@ std::filesystem::path faulty_plugin(const std::string& fault) {
 // The InputError load() throws, which must name --plugin and contain every word.
 void check_refused(const std::filesystem::path& file, const std::vector<std::string>& words) {
   PluginSet plugins;
-  try {
-    plugins.load(file);
-    FAIL("loaded " << file.string());
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    CAPTURE(message);
-    CHECK(e.field() == "plugin");  // the library's word; the command line says --plugin
-    CHECK(message.find(file.string()) != std::string::npos);
-    for (const auto& w : words) {
-      CAPTURE(w);
-      CHECK(message.find(w) != std::string::npos);
-    }
-  }
+  // The library's word; the command line says --plugin. The message names the file.
+  std::vector<std::string> expected = words;
+  expected.insert(expected.begin(), file.string());
+  test::check_input_error([&] { plugins.load(file); }, "plugin", expected);
   CHECK(plugins.empty());
 }
 

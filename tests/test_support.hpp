@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace sprout::test {
 
@@ -40,6 +41,15 @@ class TempDir {
 
 inline bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
+}
+
+// Every word is in the message (each missing one is its own failed check).
+inline void check_holds_every_word(const std::string& message,
+                                   const std::vector<std::string>& words) {
+  for (const auto& w : words) {
+    CAPTURE(w);
+    CHECK(contains(message, w));
+  }
 }
 
 // The shared DEM, or an empty path when this checkout has no ../shared/data (a user's clone).

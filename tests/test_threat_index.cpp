@@ -191,40 +191,44 @@ TEST_CASE("threat index: the exact evaluation, the surrogate and the penalty are
   }
 }
 
-TEST_CASE("threat index: the refiners' reduced constraint set is unchanged") {
+// For each threat count: a random scene with its index and the same scene without one, and
+// `paths` random paths through them; `compare(indexed, plain, path, rng)` checks the two agree.
+template <class Compare>
+void compare_on_random_paths(std::uint64_t scene_seed, std::uint64_t path_seed, std::size_t paths,
+                             Compare&& compare) {
   for (const std::size_t count : kCounts) {
     CAPTURE(count);
-    const auto s = indexed_scene(count, 200 + count);
+    const auto s = indexed_scene(count, scene_seed + count);
     const auto plain = without_index(*s);
-    Rng rng(count + 4);
-    for (const Waypoints& path : random_paths(*s, 6, rng)) {
-      ConstraintOptions options;
-      options.active_near = path;
-      options.threat_activation = rng.uniform(0, 150);
-      const PathConstraints a(*s, path.size(), options), b(*plain, path.size(), options);
-      REQUIRE(a.size() == b.size());
-      for (std::size_t c = 0; c < a.size(); ++c) {
-        CHECK(a.info()[c].kind == b.info()[c].kind);
-        CHECK(a.info()[c].index == b.info()[c].index);
-        CHECK(a.info()[c].threat == b.info()[c].threat);
-      }
-    }
+    Rng rng(count + path_seed);
+    for (const Waypoints& path : random_paths(*s, paths, rng)) compare(*s, *plain, path, rng);
   }
 }
 
+TEST_CASE("threat index: the refiners' reduced constraint set is unchanged") {
+  compare_on_random_paths(
+      200, 4, 6, [](const Scenario& s, const Scenario& plain, const Waypoints& path, Rng& rng) {
+        ConstraintOptions options;
+        options.active_near = path;
+        options.threat_activation = rng.uniform(0, 150);
+        const PathConstraints a(s, path.size(), options), b(plain, path.size(), options);
+        REQUIRE(a.size() == b.size());
+        for (std::size_t c = 0; c < a.size(); ++c) {
+          CHECK(a.info()[c].kind == b.info()[c].kind);
+          CHECK(a.info()[c].index == b.info()[c].index);
+          CHECK(a.info()[c].threat == b.info()[c].threat);
+        }
+      });
+}
+
 TEST_CASE("threat index: the smoothing's push out of the threats is unchanged") {
-  for (const std::size_t count : kCounts) {
-    CAPTURE(count);
-    const auto s = indexed_scene(count, 250 + count);
-    const auto plain = without_index(*s);
-    Rng rng(count + 6);
-    for (const Waypoints& path : random_paths(*s, 8, rng)) {
-      for (const double margin : {0.0, 5.0, 80.0}) {
-        CAPTURE(margin);
-        CHECK(push_clear(*s, path, margin) == push_clear(*plain, path, margin));
-      }
-    }
-  }
+  compare_on_random_paths(
+      250, 6, 8, [](const Scenario& s, const Scenario& plain, const Waypoints& path, Rng&) {
+        for (const double margin : {0.0, 5.0, 80.0}) {
+          CAPTURE(margin);
+          CHECK(push_clear(s, path, margin) == push_clear(plain, path, margin));
+        }
+      });
 }
 
 TEST_CASE("threat index: the seeders' obstacle tests and avoidance cones are unchanged") {
