@@ -5,60 +5,37 @@
 #include <limits>
 
 #include "sprout/base/constants.hpp"
+#include "sprout/bench/run_statistics.hpp"
 #include "sprout/pipeline/planner.hpp"
 
 namespace sprout {
 namespace {
 
 BenchSummary summarise(const std::vector<BenchRun>& runs, std::size_t first, std::size_t count) {
+  std::vector<RunFigures> figures;
+  for (std::size_t i = first; i < first + count; ++i) {
+    const BenchRun& r = runs[i];
+    figures.push_back({r.feasible, r.best.total, r.seconds, static_cast<double>(r.evaluations),
+                       static_cast<double>(r.iterations_to_1pct), &r.history});
+  }
+  const RunStatistics statistics = run_statistics(figures);
   BenchSummary s;
   s.scenario = runs[first].scenario;
   s.seeder = runs[first].seeder;
-  s.runs = count;
-  std::vector<double> z, to_1pct, seconds, evaluations;
-  double best = kInfinity;
-  std::size_t length = 0;
-  for (std::size_t i = first; i < first + count; ++i) {
-    const BenchRun& r = runs[i];
-    seconds.push_back(r.seconds);
-    evaluations.push_back(static_cast<double>(r.evaluations));
-    length = std::max(length, r.history.size());
-    if (!r.feasible) continue;
-    ++s.feasible_runs;
-    z.push_back(r.best.total);
-    to_1pct.push_back(static_cast<double>(r.iterations_to_1pct));
-    if (r.best.total < best) {
-      best = r.best.total;
-      s.best_run = i;
-    }
-  }
-  s.best = z.empty() ? kInfinity : *std::min_element(z.begin(), z.end());
-  s.worst = z.empty() ? kInfinity : *std::max_element(z.begin(), z.end());
-  s.median = z.empty() ? kInfinity : median_of(z);
-  s.median_iterations_to_1pct = to_1pct.empty() ? 0 : median_of(to_1pct);
-  s.median_seconds = median_of(seconds);
-  s.median_evaluations = median_of(evaluations);
-  for (std::size_t k = 0; k < length; ++k) {
-    std::vector<double> column;
-    for (std::size_t i = first; i < first + count; ++i) {
-      const auto& h = runs[i].history;
-      column.push_back(k < h.size() ? h[k] : (h.empty() ? kInfinity : h.back()));
-    }
-    s.median_history.push_back(median_of(column));
-  }
+  s.runs = statistics.runs;
+  s.feasible_runs = statistics.feasible_runs;
+  s.best = statistics.best;
+  s.median = statistics.median;
+  s.worst = statistics.worst;
+  s.median_iterations_to_1pct = statistics.median_iterations_to_1pct;
+  s.median_seconds = statistics.median_seconds;
+  s.median_evaluations = statistics.median_evaluations;
+  s.median_history = statistics.median_history;
+  s.best_run = first + statistics.best_run;
   return s;
 }
 
 }  // namespace
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  if (n % 2) return v[n / 2];
-  const double a = v[n / 2 - 1], b = v[n / 2];
-  return std::isinf(a) || std::isinf(b) ? std::max(a, b) : 0.5 * (a + b);
-}
 
 BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
                       const std::vector<OptionValues>& options, const BenchProgress& progress) {
@@ -86,9 +63,9 @@ BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
         if (progress) progress(scenario->name, config.seeders[k], r, config.runs);
         const std::uint64_t seed = config.first_seed + r;
         if (config.control) {
-          config.control->report_task(scenario->name + " / " + config.seeders[k] + " seed " +
-                                          std::to_string(seed),
-                                      plans_made, all_runs);
+          config.control->report_task(
+              scenario->name + " / " + config.seeders[k] + " seed " + std::to_string(seed),
+              plans_made, all_runs);
         }
         PlanRequest request;
         request.seeding = SeedRequest{seed, config.budget, config.candidates, config.threads};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sprout/bench/run_statistics.hpp"  // median_of, and the summaries' statistics
 #include "sprout/pipeline/planner.hpp"
 #include "sprout/pipeline/refiner.hpp"
 #include "sprout/pipeline/seeder_registry.hpp"
@@ -83,7 +84,5 @@ using BenchProgress =
 // as plan_path() reports it (BenchRun::seed_stage, refine_stage, message).
 BenchResult run_bench(const BenchConfig& config, const SeederRegistry& registry,
                       const std::vector<OptionValues>& options, const BenchProgress& progress);
-
-double median_of(std::vector<double> values);
 
 }  // namespace sprout
