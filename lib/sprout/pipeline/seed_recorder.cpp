@@ -19,7 +19,12 @@ double rank_key(const Candidate& c, Ranking ranking) {
 }  // namespace
 
 std::size_t SeedResult::iterations_to_within(double tolerance) const {
-  if (!found() || history.empty()) return 0;
+  if (!found()) return 0;
+  return history_iterations_to_within(history, tolerance);
+}
+
+std::size_t history_iterations_to_within(const std::vector<double>& history, double tolerance) {
+  if (history.empty()) return 0;
   // The first iteration from which the history stays within the tolerance of its final value:
   // for a history that only falls, the first one within it; for one that wanders (a pool not
   // ranked by Z), the point after its last excursion.

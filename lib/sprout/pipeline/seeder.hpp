@@ -69,7 +69,7 @@ struct SeedResult {
   std::size_t evaluations = 0;  // exact evaluations of the objective
   double seconds = 0;
   std::size_t infeasible_offers = 0;  // candidates that scored infeasible by the exact model
-  std::string stop_reason;  // "iterations", "evaluations", "time" or "interrupted"
+  std::string stop_reason;            // "iterations", "evaluations", "time" or "interrupted"
   // The options left at their "derived from the scenario" value (0) and what the seeder derived
   // for this scenario, by option name (for the report: docs/algorithms.md, "Defaults that scale").
   std::vector<std::pair<std::string, double>> derived_options;
@@ -81,6 +81,9 @@ struct SeedResult {
   // its final value; 0 when nothing feasible was found.
   std::size_t iterations_to_within(double tolerance) const;
 };
+
+// The same for the history alone (a result read back from its JSON): 0 when it is empty.
+std::size_t history_iterations_to_within(const std::vector<double>& history, double tolerance);
 
 class Seeder {
  public:
