@@ -8,6 +8,7 @@
 #include "library_words.hpp"
 #include "output.hpp"
 #include "path_exports.hpp"
+#include "plan_run.hpp"
 #include "plugin_options.hpp"
 #include "process_clock.hpp"
 #include "run_watch.hpp"
@@ -51,27 +52,25 @@ std::string plan_figure(const Scenario& s, const PlanResult& r, const std::strin
 }
 
 int run_plan(const PlanOptions& o) {
-  ScenarioOverrides overrides = o.overrides;
-  overrides.plugins = o.common.plugins;
-  PlanSetup setup = o.setup;
-  for (const auto& s : o.settings) setup.add_setting(s);
-  in_cli_words([&] { setup.validate(); });
-  const auto scenario = load_scenario(o.scenario, overrides);
-  load_scenario_plugins(*scenario);  // their seeders too
-  const SeederRegistry registry = seeder_registry(overrides.plugins, {setup.seeder});
-  PlanAssembly plan =
-      in_cli_words([&] { return build_plan(setup, registry, builtin_refiner_registry()); });
+  PlanJob job;
+  job.scenario = o.scenario;
+  job.setup = o.setup;
+  job.settings = o.settings;
+  job.overrides = o.overrides;
+  job.overrides.plugins = o.common.plugins;
+  PreparedPlan prepared = prepare_plan(job);
+  const auto& scenario = prepared.scenario;
+  const PlanSetup& setup = prepared.setup;
   check_outputs(o.exports, *scenario, o.common, o.svg, o.html);
 
-  const Problem problem{make_objective(scenario, overrides), plan.spline};
   RunWatch watch(o.common);
-  plan.request.control = &watch.control();
-  if (setup.time_limit > 0) plan.request.time_limit = plan_time_left(setup.time_limit);
+  const double time_limit = setup.time_limit > 0 ? plan_time_left(setup.time_limit) : 0;
   PlanResult result;
-  watch.run([&] { result = plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request); });
+  watch.run([&] { result = run_prepared_plan(prepared, &watch.control(), time_limit); });
 
-  const PlanLabels labels = plan_labels(setup, plan, scenario->name);
-  nlohmann::json report = plan_report_json(result, labels, *problem.objective);
+  const PlanLabels& labels = prepared.labels;
+  const Objective& objective = *prepared.objective;
+  nlohmann::json report = prepared_plan_report(prepared, result);
   std::vector<OutputFile> files;
   std::optional<MissionSummary> mission;
   if (result.found()) {
@@ -86,7 +85,7 @@ int run_plan(const PlanOptions& o) {
   if (!o.html.empty()) {
     const std::string method = plan_method(labels);
     const std::string title = "sprout plan: " + scenario->name + " (" + method + ")";
-    files.push_back(scene_output(o.html, *problem.objective, plan_scene(result, title, method)));
+    files.push_back(scene_output(o.html, objective, plan_scene(result, title, method)));
   }
   const std::string json_text = report.dump(2) + "\n";
   if (o.common.out_is_file()) files.push_back({"--out", o.common.out, json_text});
