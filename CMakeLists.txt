@@ -58,7 +58,8 @@ add_library(sprout_all INTERFACE)
 add_library(sprout::sprout ALIAS sprout_all)
 set_target_properties(sprout_all PROPERTIES EXPORT_NAME sprout)
 target_link_libraries(sprout_all INTERFACE sprout::core sprout::io sprout::pipeline sprout::mission
-                      sprout::figures sprout::bench sprout::plugins sprout::refine)
+                      sprout::figures sprout::bench sprout::batch sprout::plugins
+                      sprout::refine)
 install(TARGETS sprout_all EXPORT sproutTargets)
 add_subdirectory(cli)
 if(SPROUT_BUILD_PYTHON)

@@ -1,6 +1,6 @@
 # The installed CMake package: find_package(sprout) gives sprout::sprout and its parts, sprout::core,
-# ::io, ::pipeline, ::mission, ::figures, ::bench, ::plugins and ::refine (docs/embedding.md), and
-# sprout::pagmo when this build has it (pagmo is optional; plugins/pagmo/).
+# ::io, ::pipeline, ::mission, ::figures, ::bench, ::batch, ::plugins and ::refine
+# (docs/embedding.md), and sprout::pagmo when this build has it (pagmo is optional; plugins/pagmo/).
 # Each library's CMakeLists installs its target and headers into the export set sproutTargets;
 # this folder writes the set and the config around it.
 include(CMakePackageConfigHelpers)

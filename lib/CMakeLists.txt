@@ -7,7 +7,8 @@
 #   sprout::pipeline  pipeline/, extension/, report/: seed -> refine -> accept, plugins, reports
 #   sprout::mission   mission/: ground-station files (GeographicLib)
 #   sprout::figures   figures/: SVG figures, the 3-D page (three.js built in)
-#   sprout::bench     bench/: the benchmark harness and its report
+#   sprout::bench     bench/: the benchmark harness, its report and the runs' statistics
+#   sprout::batch     batch/: batch manifests, their results, status and merged tables
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -103,6 +104,9 @@ endforeach()
 
 sprout_stage_library(bench STAGES bench)
 target_link_libraries(sprout_bench PUBLIC sprout::pipeline sprout::figures)
+
+sprout_stage_library(batch STAGES batch)
+target_link_libraries(sprout_batch PUBLIC sprout::bench)
 
 # GDAL is called from the GDAL module only (gdal/, sprout/scenario/gdal_module.hpp).
 add_subdirectory(gdal)

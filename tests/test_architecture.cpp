@@ -20,7 +20,7 @@ const fs::path kRoot = SPROUT_SOURCE_DIR;
 // The stages of lib/sprout/, lowest first (docs/architecture.md, "The stages").
 const std::vector<std::string> kStages = {"base",    "scenario", "path",      "objective",
                                           "io",      "pipeline", "extension", "report",
-                                          "mission", "figures",  "bench"};
+                                          "mission", "figures",  "bench",     "batch"};
 
 std::size_t rank_of(const std::string& stage) {
   return static_cast<std::size_t>(std::find(kStages.begin(), kStages.end(), stage) -
