@@ -21,6 +21,7 @@ Command add_plan_command(CLI::App& app);
 Command add_list_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_pareto_command(CLI::App& app);  // pareto_command.cpp; needs pagmo2
+Command add_batch_command(CLI::App& app);   // batch_command.cpp: make, run, status, merge
 Command add_help_command(CLI::App& app);
 
 // `sprout help [COMMAND]`: prints the help and returns the exit code, or nullopt when argv is

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       sprout::cli::add_validate_command(app), sprout::cli::add_eval_command(app),
       sprout::cli::add_plan_command(app),     sprout::cli::add_bench_command(app),
       sprout::cli::add_list_command(app),     sprout::cli::add_pareto_command(app),
-      sprout::cli::add_help_command(app),
+      sprout::cli::add_batch_command(app),    sprout::cli::add_help_command(app),
   };
   // Set after the subcommands exist, so that only the top level keeps stray words: they become
   // the "unknown command" message below instead of CLI11's "A subcommand is required".
