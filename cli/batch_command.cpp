@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "batch_commands.hpp"
+#include "batch_slurm_command.hpp"
 
 namespace sprout::cli {
 
@@ -15,6 +16,7 @@ Command add_batch_command(CLI::App& app) {
       add_batch_run_command(*batch),
       add_batch_status_command(*batch),
       add_batch_merge_command(*batch),
+      add_batch_slurm_command(*batch),
   });
   return {batch, [commands] {
             for (const auto& command : *commands) {

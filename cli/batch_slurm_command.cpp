@@ -20,7 +20,10 @@
 #include <system_error>
 #include <vector>
 
+#include "batch_task.hpp"
 #include "sprout/base/input_error.hpp"
+#include "sprout/batch/manifest.hpp"
+#include "sprout/batch/result_store.hpp"
 #include "sprout/batch/slurm_script.hpp"
 
 extern char** environ;
@@ -44,23 +47,27 @@ struct SlurmOptions {
   std::vector<std::string> sbatch_options;
 };
 
-// The tasks of the manifest: its lines that are neither blank nor comments ('#'). Refuses a
-// manifest that cannot be read or holds none.
-std::size_t manifest_tasks(const fs::path& manifest) {
+// The tasks of the manifest, checked as `sprout batch run` checks them before it runs any (JSON,
+// fields, scenarios, seeders, refiners, options): a manifest the array would refuse is refused
+// now. A folder that holds another manifest's results is refused too (batch run would).
+std::size_t checked_tasks(const std::string& file, const fs::path& out) {
+  Manifest manifest = read_manifest(file);
+  if (manifest.entries.empty()) throw InputError("manifest", "'" + file + "' holds no task");
+  ScenarioCache scenarios;
+  load_task_scenarios(manifest, scenarios);
+  check_task_plans(manifest, scenarios);
+  if (const ManifestEntry* bad = first_invalid(manifest)) {
+    throw InputError(file + " line " + std::to_string(bad->line) + ": " + bad->error->field,
+                     bad->error->problem);
+  }
   std::error_code ec;
-  if (!fs::is_regular_file(manifest, ec)) {
-    throw InputError("MANIFEST", "no such file '" + manifest.string() + "'");
+  const fs::path copy = batch_manifest_file(out);
+  if (fs::exists(copy, ec) && read_manifest(copy).text != manifest.text) {
+    throw InputError("--out", "'" + copy.string() +
+                                  "' holds another manifest: its results are not this one's "
+                                  "(give another --out)");
   }
-  std::ifstream in(manifest);
-  if (!in) throw InputError("MANIFEST", "cannot read '" + manifest.string() + "'");
-  std::size_t tasks = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first != std::string::npos && line[first] != '#') ++tasks;
-  }
-  if (tasks == 0) throw InputError("MANIFEST", "'" + manifest.string() + "' holds no task");
-  return tasks;
+  return manifest.entries.size();
 }
 
 // The running program, for the jobs to run when --sprout is not given.
@@ -214,9 +221,9 @@ int run(const SlurmOptions& o) {
     }
   }
   sprout::SlurmScriptOptions script;
-  script.manifest = absolute_path(o.manifest, "MANIFEST");
+  script.manifest = absolute_path(o.manifest, "manifest");
   script.out = absolute_path(o.out, "--out");
-  script.tasks = manifest_tasks(script.manifest);
+  script.tasks = checked_tasks(o.manifest, script.out);
   script.chunk = o.chunk;
   script.max_running = o.max_running;
   script.sbatch_options = o.sbatch_options;
@@ -233,7 +240,7 @@ int run(const SlurmOptions& o) {
     if (path.string().find_first_of("\"\n\r") != std::string::npos) {
       throw InputError(path == script.out      ? "--out"
                        : path == script.sprout ? "--sprout"
-                                               : "MANIFEST",
+                                               : "manifest",
                        "'" + path.string() +
                            "' has a double quote or a line break, which a #SBATCH line "
                            "cannot hold");
