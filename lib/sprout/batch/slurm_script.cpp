@@ -142,14 +142,14 @@ std::string slurm_array_script(const SlurmScriptOptions& o) {
   if (o.max_running > 0) append(array, "%", std::to_string(o.max_running));
 
   std::string s = "#!/bin/bash\n";
-  append(s, "# Written by `sprout batch slurm`: the ", std::to_string(o.tasks),
+  append(s, "# Written by `sprout batch slurm`: ", std::to_string(o.tasks),
          " tasks of the manifest in ", n, " array elements of at most ", std::to_string(o.chunk),
-         " tasks.\n");
+         ".\n");
   append(s, "# Element I runs shard I/", n,
-         " of the manifest: `sprout batch run` takes I and N from SLURM_ARRAY_TASK_ID,\n"
+         ": `sprout batch run` takes I and N from SLURM_ARRAY_TASK_ID,\n"
          "# SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT, and skips every task whose result is\n"
-         "# already in the folder: submit the script again to run what is missing. Merge with\n"
-         "# merge.sbatch, submitted with --dependency=afterok:<this job's id>.\n");
+         "# already in the folder: submit the script again to run what is missing. merge.sbatch\n"
+         "# merges, submitted with --dependency=afterok:<this job's id>.\n");
   append(s, "#SBATCH --job-name=sprout-batch\n");
   append(s, "#SBATCH --array=", array, "\n");
   append(s, "#SBATCH --output=",
