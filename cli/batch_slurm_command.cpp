@@ -295,10 +295,9 @@ int run(const SlurmOptions& o) {
 
 Command add_batch_slurm_command(CLI::App& batch) {
   auto o = std::make_shared<SlurmOptions>();
-  auto* command = batch.add_subcommand(
-      "slurm",
-      "Write (and with --submit submit) a Slurm job array that runs the manifest in chunks, and "
-      "a merge job after it");
+  auto* command = batch.add_subcommand("slurm",
+                                       "Write a Slurm job array over the manifest's tasks and a "
+                                       "merge job after it (--submit: submit)");
   command->add_option("manifest", o->manifest, "The manifest (JSON lines, one task a line)")
       ->required();
   command->add_option("--out", o->out, "The batch folder: results, and the scripts in DIR/slurm/")
