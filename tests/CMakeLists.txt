@@ -56,6 +56,14 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_compile_definitions(sprout_bench_scaling PRIVATE SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
   add_dependencies(sprout_bench_scaling sprout)
 endif()
+if(SPROUT_BUILD_BENCHMARKS)
+  # `sprout batch run` against the same plans in one loop of plan_path (docs/batch.md).
+  add_executable(sprout_bench_batch bench/batch_overhead_bench.cpp)
+  target_link_libraries(sprout_bench_batch PRIVATE sprout::batch sprout::plugins sprout::refine
+                        sprout_warnings)
+  target_compile_definitions(sprout_bench_batch PRIVATE SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
+  add_dependencies(sprout_bench_batch sprout)
+endif()
 
 # Wall-time limits, measured from outside: a separate binary that CTest runs alone (RUN_SERIAL),
 # because a timing needs the cores to itself. Not built under the sanitizers, whose slowdown is

@@ -14,70 +14,10 @@
 #include <thread>
 #include <vector>
 
+#include "background_sprout.hpp"
 #include "cli_runner.hpp"
 
 using namespace sprout;
-
-namespace {
-
-// `sprout ARGS` started in the background, stdout and stderr in files of `dir`.
-class BackgroundSprout {
- public:
-  BackgroundSprout(const test::TempDir& dir, const std::vector<std::string>& args)
-      : out_(dir.file("bg-stdout.txt")), err_(dir.file("bg-stderr.txt")) {
-    pid_ = fork();
-    REQUIRE(pid_ >= 0);
-    if (pid_ == 0) {
-      const int out = open(out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int err = open(err_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(out, STDOUT_FILENO);
-      dup2(err, STDERR_FILENO);
-      std::vector<char*> argv{const_cast<char*>(SPROUT_CLI_PATH)};
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(SPROUT_CLI_PATH, argv.data());
-      _exit(127);
-    }
-  }
-  // Waits until stderr holds `text` (the command is under way), at most `seconds`.
-  bool wait_for_stderr(const std::string& text, double seconds) const {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-      if (test::contains(stderr_text(), text)) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
-  }
-  // Waits until the progress line names run `n` or a later one (runs before it are made), at
-  // most `seconds`.
-  bool wait_for_run(std::size_t n, double seconds) const {
-    const std::regex run_number("run ([0-9]+)/");
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-      const std::string text = stderr_text();
-      for (std::sregex_iterator it(text.begin(), text.end(), run_number), end; it != end; ++it) {
-        if (std::stoul((*it)[1]) >= n) return true;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
-  }
-  void send(int signal) const { kill(pid_, signal); }
-  // The exit code, or -1 when a signal ended it.
-  int wait() {
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string stdout_text() const { return test::read_text(out_); }
-  std::string stderr_text() const { return test::read_text(err_); }
-
- private:
-  std::filesystem::path out_, err_;
-  pid_t pid_ = -1;
-};
-
-}  // namespace
 
 TEST_CASE("cli interrupt: SIGINT and SIGTERM stop a plan, which writes its best path so far") {
   for (const int signal : {SIGINT, SIGTERM}) {
@@ -85,8 +25,8 @@ TEST_CASE("cli interrupt: SIGINT and SIGTERM stop a plan, which writes its best 
     const test::TempDir dir;
     const std::string result = dir.file("result.json").string();
     const std::string figure = dir.file("plan.svg").string();
-    BackgroundSprout run(dir, {"plan", "paper", "--iterations", "10000000", "--progress",
-                               "--out", result, "--svg", figure});
+    test::BackgroundSprout run(dir, {"plan", "paper", "--iterations", "10000000", "--progress",
+                                     "--out", result, "--svg", figure});
     // The progress line says the seeding is under way (iterations go by every few ms).
     REQUIRE(run.wait_for_stderr("seeding, iteration", 60));
     run.send(signal);
@@ -113,8 +53,8 @@ TEST_CASE("cli interrupt: SIGINT and SIGTERM stop a plan, which writes its best 
 TEST_CASE("cli interrupt: a stopped bench writes the runs made, marked interrupted") {
   const test::TempDir dir;
   const std::string out = dir.file("bench").string();
-  BackgroundSprout run(dir, {"bench", "paper", "--seeders", "pso", "--runs", "10000",
-                             "--iterations", "5", "--progress", "--out", out});
+  test::BackgroundSprout run(dir, {"bench", "paper", "--seeders", "pso", "--runs", "10000",
+                                   "--iterations", "5", "--progress", "--out", out});
   // Run 2 under way: run 1 is made (on a slow build one PSO run outlasts the first line).
   REQUIRE(run.wait_for_run(2, 120));
   run.send(SIGINT);
@@ -132,7 +72,8 @@ TEST_CASE("cli progress: --progress draws lines on a stderr that is no terminal;
   const test::TempDir dir;
   const std::string result = dir.file("r.json").string();
   SUBCASE("--progress: the stages of a plan, then the summary") {
-    const test::Run r = test::run_sprout(dir, "plan paper --progress --out " + test::quoted(result));
+    const test::Run r =
+        test::run_sprout(dir, "plan paper --progress --out " + test::quoted(result));
     test::check_clean(r);
     CHECK(r.code == 0);
     CAPTURE(r.err);

@@ -83,7 +83,7 @@ std::size_t run_doc_examples(bool on_dem) {
   TempDir dir;
   std::size_t ran = 0;
   for (const char* doc : {"docs/cli.md", "README.md", "docs/missions.md", "docs/scenario-format.md",
-                          "docs/routes.md", "docs/algorithms.md"}) {
+                          "docs/routes.md", "docs/algorithms.md", "docs/batch.md"}) {
     const auto path = std::filesystem::path(SPROUT_SOURCE_DIR) / doc;
     REQUIRE(std::filesystem::exists(path));
     for (const auto& e : sh_examples(path)) {
