@@ -67,7 +67,7 @@ int run(const MergeOptions& o) {
   if (!o.json.empty()) files.push_back({"--json", o.json, ""});
   check_output_paths(files);
 
-  const MergeTable table = merge_results(read_manifest(file), o.dir);
+  const MergeTable table = merge_results(read_manifest(file, ScenarioCheck::none), o.dir);
   files[0].text = merge_csv(table);
   if (!o.json.empty()) files[1].text = merge_json(table).dump(1) + "\n";
   if (!o.ompl_log.empty()) {

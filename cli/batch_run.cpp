@@ -62,6 +62,12 @@ json task_record(const ManifestEntry& e, const std::string& host, const std::str
   return t;
 }
 
+// "line 3: seeder", or "line 3" for a line that is no JSON object (it has no fields).
+std::string where(const ManifestEntry& e) {
+  const std::string line = "line " + std::to_string(e.line);
+  return e.error->field == "line" ? line : line + ": " + e.error->field;
+}
+
 // The tasks this process runs: --index, --shard, a Slurm array task's shard, or all.
 TaskRange selected(const RunOptions& o, std::size_t tasks) {
   if (o.index && !o.shard.empty()) throw InputError("--index", "and --shard exclude each other");
@@ -87,7 +93,7 @@ void claim_folder(const fs::path& dir, const Manifest& manifest) {
   if (ec) throw InputError("--out", "cannot create '" + dir.string() + "/tasks': " + ec.message());
   const fs::path copy = batch_manifest_file(dir);
   if (fs::exists(copy, ec)) {
-    const Manifest there = read_manifest(copy);
+    const Manifest there = read_manifest(copy, ScenarioCheck::none);
     if (there.text != manifest.text) {
       throw InputError("--out", "'" + copy.string() +
                                     "' holds another manifest: its results are not this one's "
@@ -110,8 +116,7 @@ int run(const RunOptions& o) {
   load_task_scenarios(manifest, scenarios);
   check_task_plans(manifest, scenarios);
   if (const ManifestEntry* bad = first_invalid(manifest); bad && !o.skip_invalid) {
-    throw InputError(o.manifest + " line " + std::to_string(bad->line) + ": " + bad->error->field,
-                     bad->error->problem);
+    throw InputError(o.manifest + " " + where(*bad), bad->error->problem);
   }
   const fs::path dir(o.common.out);
   claim_folder(dir, manifest);
@@ -130,9 +135,7 @@ int run(const RunOptions& o) {
     } else if (e.error) {
       // --skip-invalid: recorded as failed, with the reason the manifest check gave.
       const std::string start = utc_now();
-      json record = {{"task", task_record(e, host, start, 2,
-                                          "line " + std::to_string(e.line) + ": " + e.error->field +
-                                              ": " + e.error->problem)}};
+      json record = {{"task", task_record(e, host, start, 2, where(e) + ": " + e.error->problem)}};
       write_file_whole(batch_result_file(dir, e.key), record.dump(2) + "\n");
       ++invalid;
     } else {

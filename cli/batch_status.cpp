@@ -30,7 +30,7 @@ int run(const StatusOptions& o) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError("DIR", "'" + o.dir + "' holds no manifest.jsonl: is it a batch's --out?");
   }
-  const BatchStatus s = batch_status(read_manifest(file), o.dir);
+  const BatchStatus s = batch_status(read_manifest(file, ScenarioCheck::none), o.dir);
   if (o.json) {
     const nlohmann::json j = {{"tasks", s.tasks},
                               {"done", s.done},

@@ -19,7 +19,8 @@ std::string in(const TempDir& dir, const std::string& name) {
   return quoted(dir.file(name).string());
 }
 
-// 12 tasks: paper x {mspgpp, pso} x {none, nlopt} x seeds 1-3, at 8 iterations; made by
+// 12 tasks: paper x {mspgpp, gwo} x {none, nlopt} x seeds 1-3, at 8 iterations (cheap seeders:
+// refinement is most of the time); made by
 // `sprout batch make`, run into DIR/one with one job; merged into one.csv and one.json.
 struct Campaign {
   TempDir dir;
@@ -27,7 +28,7 @@ struct Campaign {
   Campaign() {
     manifest = in(dir, "tasks.jsonl");
     REQUIRE(run_sprout(dir,
-                       "batch make --scenarios paper --seeders mspgpp,pso --seeds 1-3 "
+                       "batch make --scenarios paper --seeders mspgpp,gwo --seeds 1-3 "
                        "--refine none,nlopt --iterations 8 --out " +
                            manifest)
                 .code == 0);
@@ -69,15 +70,15 @@ TEST_CASE("batch merge: one row per task, the same table from one job, two jobs 
   CHECK(without_seconds(c.csv("three")) == without_seconds(one));
   CHECK(without_seconds(one) != one);  // the times were there, and only they went
   // A task missing from the folder is a row marked missing, and the summary says so.
-  fs::remove(c.dir.file("three/tasks/paper_pso_none_s2.json"));
+  fs::remove(c.dir.file("three/tasks/paper_gwo_none_s2.json"));
   c.merge("three");
   const auto three = lines_of(c.csv("three"));
   REQUIRE(three.size() == 13);
-  CHECK(contains(three[8], "paper_pso_none_s2,paper,pso,pso,none,2,8,missing,,"));
+  CHECK(contains(three[8], "paper_gwo_none_s2,paper,gwo,gwo,none,2,8,missing,,"));
   const json merged = parse_json(read_text(c.dir.file("three.json")));
   CHECK(merged.at("tasks").at("missing") == 1);
   for (const auto& s : merged.at("summaries")) {
-    if (s.at("configuration") == "pso") {
+    if (s.at("configuration") == "gwo") {
       CHECK(s.at("missing") == 1);
       CHECK(s.at("runs") == 2);
     }
@@ -87,7 +88,7 @@ TEST_CASE("batch merge: one row per task, the same table from one job, two jobs 
 TEST_CASE("batch merge: the summaries are bench's for the same runs") {
   Campaign c;
   const Run bench = run_sprout(c.dir,
-                               "bench paper --seeders mspgpp,pso --runs 3 --iterations 8 "
+                               "bench paper --seeders mspgpp,gwo --runs 3 --iterations 8 "
                                "--seed 1 --refine nlopt --json --quiet");
   REQUIRE(bench.code == 0);
   const json b = parse_json(bench.out).at("summaries");
@@ -125,7 +126,7 @@ TEST_CASE(
   Campaign c;
   const std::string walled = write_walled_scenario(c.dir);
   // A second scenario, with a failed plan: a second log, and a run not solved.
-  c.dir.write("two.jsonl", task_line("a", "mspgpp", 1, 8) + task_line("b", "pso", 2, 8) +
+  c.dir.write("two.jsonl", task_line("a", "mspgpp", 1, 8) + task_line("b", "gwo", 2, 8) +
                                task_line("w", "mspgpp", 1, 8, "none", "walled.json"));
   REQUIRE(run_sprout(c.dir,
                      "batch run " + in(c.dir, "two.jsonl") + " --quiet --out " + in(c.dir, "mixed"))
@@ -158,7 +159,7 @@ TEST_CASE(
               "print(q('SELECT count(*) FROM runs WHERE cost IS NULL'))\n"
               "print(', '.join('(%d, %.6f)' % r for r in q(\"SELECT r.seed, r.cost FROM runs r "
               "JOIN plannerConfigs p ON r.plannerid = p.id WHERE r.experimentid = 1 AND "
-              "p.name = 'pso' ORDER BY r.seed\")))\n");
+              "p.name = 'gwo' ORDER BY r.seed\")))\n");
   const std::string check =
       "python3 " + in(c.dir, "check.py") + " " + quoted(db) + " >" + in(c.dir, "db.txt") + " 2>&1";
   REQUIRE(std::system(check.c_str()) == 0);
@@ -169,13 +170,13 @@ TEST_CASE(
   CHECK(lines[0] ==
         "[('paper', " + v + ", 12), ('paper', " + v + ", 2), ('walled.json', " + v + ", 1)]");
   CHECK(lines[1] ==
-        "[('mspgpp',), ('mspgpp + nlopt:LD_SLSQP',), ('pso',), ('pso + nlopt:LD_SLSQP',)]");
+        "[('mspgpp',), ('mspgpp + nlopt:LD_SLSQP',), ('gwo',), ('gwo + nlopt:LD_SLSQP',)]");
   CHECK(lines[2] == "[(15, 14)]");  // 12 + 2 + 1 runs, the walled one not solved
   CHECK(lines[3] == "[(1,)]");
-  // pso's costs are the CSV's totals (to its 6 decimals).
+  // gwo's costs are the CSV's totals (to its 6 decimals).
   std::string expected;
   for (const auto& row : lines_of(c.csv("one"))) {
-    if (!contains(row, ",paper,pso,pso,none,")) continue;
+    if (!contains(row, ",paper,gwo,gwo,none,")) continue;
     std::vector<std::string> f;
     std::string field;
     for (char ch : row + ",") {

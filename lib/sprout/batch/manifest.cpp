@@ -56,7 +56,8 @@ std::string scenario_source(const std::string& scenario, const std::filesystem::
   return file.lexically_normal().string();
 }
 
-BatchTask read_task(const std::string& text, const std::filesystem::path& folder) {
+BatchTask read_task(const std::string& text, const std::filesystem::path& folder,
+                    ScenarioCheck check) {
   json j;
   try {
     j = json::parse(text);
@@ -113,7 +114,8 @@ BatchTask read_task(const std::string& text, const std::filesystem::path& folder
   }
   if (!has_id) throw LineError{"id", "is required"};
   if (!has_scenario) throw LineError{"scenario", "is required"};
-  t.scenario_source = scenario_source(t.scenario, folder);
+  t.scenario_source =
+      check == ScenarioCheck::files ? scenario_source(t.scenario, folder) : t.scenario;
   return t;
 }
 
@@ -129,7 +131,16 @@ bool valid_task_id(const std::string& id) {
   return true;
 }
 
-Manifest parse_manifest(const std::string& text, const std::filesystem::path& folder) {
+// The id of a line that is bad in another field, when it has a usable one.
+std::string readable_id(const std::string& text) {
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j["id"].is_string()) return {};
+  const std::string id = j["id"];
+  return valid_task_id(id) ? id : std::string{};
+}
+
+Manifest parse_manifest(const std::string& text, const std::filesystem::path& folder,
+                        ScenarioCheck check) {
   Manifest m;
   m.text = text;
   std::set<std::string> ids;
@@ -142,7 +153,7 @@ Manifest parse_manifest(const std::string& text, const std::filesystem::path& fo
     e.index = m.entries.size();
     e.key = "line@" + std::to_string(number);
     try {
-      BatchTask t = read_task(line, folder);
+      BatchTask t = read_task(line, folder, check);
       if (!ids.insert(t.id).second) {
         throw LineError{"id", "'" + t.id + "' is the id of an earlier line too"};
       }
@@ -150,18 +161,21 @@ Manifest parse_manifest(const std::string& text, const std::filesystem::path& fo
       e.task = std::move(t);
     } catch (const LineError& error) {
       e.error = ManifestError{error.field, error.problem};
+      if (const std::string id = readable_id(line); !id.empty() && error.field != "id") {
+        if (ids.insert(id).second) e.key = id;
+      }
     }
     m.entries.push_back(std::move(e));
   }
   return m;
 }
 
-Manifest read_manifest(const std::filesystem::path& file) {
+Manifest read_manifest(const std::filesystem::path& file, ScenarioCheck check) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("manifest", "cannot read '" + file.string() + "'");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_manifest(text.str(), file.parent_path().empty() ? "." : file.parent_path());
+  return parse_manifest(text.str(), file.parent_path().empty() ? "." : file.parent_path(), check);
 }
 
 nlohmann::ordered_json task_to_json(const BatchTask& t) {

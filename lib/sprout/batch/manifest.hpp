@@ -47,8 +47,9 @@ struct ManifestError {
 struct ManifestEntry {
   std::size_t line = 0;   // 1-based line of the file
   std::size_t index = 0;  // 0-based among the task lines: what --index and --shard count
-  // The name of its result file (without ".json"): the id, or "line@N" for a line without a
-  // usable id (no id holds '@', so the two never meet).
+  // The name of its result file (without ".json"): the id, also of a line bad otherwise, or
+  // "line@N" for a line without a usable id or with one an earlier line has (no id holds '@',
+  // so the two never meet).
   std::string key;
   std::optional<BatchTask> task;
   std::optional<ManifestError> error;
@@ -59,10 +60,17 @@ struct Manifest {
   std::vector<ManifestEntry> entries;
 };
 
+// How scenarios are read: checked (a built-in name, or a file that exists, relative to the
+// manifest's folder), or taken as written. A batch folder's copy of its manifest is read the
+// second way (status, merge): its relative paths are the original's, not the copy's.
+enum class ScenarioCheck { files, none };
+
 // The file's lines; throws InputError("manifest", ...) when it cannot be read.
-Manifest read_manifest(const std::filesystem::path& file);
+Manifest read_manifest(const std::filesystem::path& file,
+                       ScenarioCheck check = ScenarioCheck::files);
 // The text's lines, scenario files relative to `folder`.
-Manifest parse_manifest(const std::string& text, const std::filesystem::path& folder);
+Manifest parse_manifest(const std::string& text, const std::filesystem::path& folder,
+                        ScenarioCheck check = ScenarioCheck::files);
 
 // The id rule: [A-Za-z0-9._-]+, and not "." or "..".
 bool valid_task_id(const std::string& id);
