@@ -3,6 +3,8 @@
 // runs it (one process, --jobs J); the difference per task is the batch's overhead: the process,
 // the manifest check, set-up, the result JSON and its file. Then --jobs 2 against --jobs 1.
 //   sprout_bench_batch [TASKS [ITERATIONS]]   (default 200 tasks of paper at 50 iterations)
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,8 +30,23 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// CPU seconds (user + system) of this process, or of its waited-for children: unlike wall
+// time, not inflated when other work shares the cores.
+double cpu_seconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  const auto s = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+
 // The tasks a manifest of `tasks` lines holds: paper, mspgpp, seeds 1.., no refinement.
-std::string manifest_text(std::size_t tasks, std::size_t iterations) {
+std::string manifest_text(std::size_t tasks, std::size_t iterations, std::size_t threads) {
   std::string text;
   for (std::size_t i = 0; i < tasks; ++i) {
     sprout::BatchTask t;
@@ -40,17 +57,19 @@ std::string manifest_text(std::size_t tasks, std::size_t iterations) {
     t.refine = "none";
     t.seed = i + 1;
     t.iterations = iterations;
+    t.threads = threads;  // 0: as batch run decides
     text += sprout::task_to_json(t).dump() + "\n";
   }
   return text;
 }
 
 // The plans alone: plan_path() per task in one loop, threads as batch run gives them.
-double loop_seconds(const sprout::Manifest& manifest, std::size_t threads) {
+Timing loop_seconds(const sprout::Manifest& manifest, std::size_t threads) {
   const sprout::SeederRegistry seeders = sprout::builtin_seeder_registry();
   const sprout::RefinerRegistry refiners = sprout::builtin_refiner_registry();
   const auto scenario = std::make_shared<const sprout::Scenario>(sprout::resolve_scenario("paper"));
   const auto start = Clock::now();
+  const double cpu = cpu_seconds(RUSAGE_SELF);
   double checksum = 0;
   for (const auto& e : manifest.entries) {
     sprout::PlanSetup setup;
@@ -64,22 +83,23 @@ double loop_seconds(const sprout::Manifest& manifest, std::size_t threads) {
     const auto result = sprout::plan_path(problem, *plan.seeder, plan.refiner.get(), plan.request);
     if (result.found()) checksum += result.candidates.front().evaluation.total;
   }
-  const double s = seconds_since(start);
+  const Timing t{seconds_since(start), cpu_seconds(RUSAGE_SELF) - cpu};
   std::printf("  (checksum of the loop's Z: %.3f)\n", checksum);
-  return s;
+  return t;
 }
 
-double batch_seconds(const fs::path& manifest, const fs::path& out, std::size_t jobs) {
+Timing batch_seconds(const fs::path& manifest, const fs::path& out, std::size_t jobs) {
   fs::remove_all(out);
   const std::string command = std::string("'") + SPROUT_CLI_PATH + "' batch run '" +
                               manifest.string() + "' --quiet --jobs " + std::to_string(jobs) +
                               " --out '" + out.string() + "'";
   const auto start = Clock::now();
+  const double cpu = cpu_seconds(RUSAGE_CHILDREN);
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "failed: %s\n", command.c_str());
     std::exit(1);
   }
-  return seconds_since(start);
+  return {seconds_since(start), cpu_seconds(RUSAGE_CHILDREN) - cpu};
 }
 
 }  // namespace
@@ -91,26 +111,31 @@ int main(int argc, char** argv) {
   std::random_device rd;
   const fs::path dir = fs::temp_directory_path() / ("sprout-bench-batch-" + std::to_string(rd()));
   fs::create_directories(dir);
-  const fs::path manifest = dir / "tasks.jsonl";
-  std::ofstream(manifest) << manifest_text(tasks, iterations);
-  const sprout::Manifest m = sprout::read_manifest(manifest);
-
   std::printf("%zu tasks of paper, mspgpp at %zu iterations, no refinement; %zu cores\n", tasks,
               iterations, cores);
-  const double loop = loop_seconds(m, cores);
-  const double one = batch_seconds(manifest, dir / "one", 1);
-  const double loop_single = loop_seconds(m, std::max<std::size_t>(1, cores / 2));
-  const double two = batch_seconds(manifest, dir / "two", 2);
-  std::printf("plan_path loop, %zu thread(s) a plan:  %.3f s (%.2f ms a task)\n", cores, loop,
-              1e3 * loop / tasks);
-  std::printf("sprout batch run --jobs 1:          %.3f s (%.2f ms a task)\n", one,
-              1e3 * one / tasks);
-  std::printf("overhead of batch run a task:        %.2f ms\n", 1e3 * (one - loop) / tasks);
-  std::printf("plan_path loop, %zu thread(s) a plan:  %.3f s\n",
-              std::max<std::size_t>(1, cores / 2), loop_single);
-  std::printf("sprout batch run --jobs 2:          %.3f s (%.2f ms a task)\n", two,
-              1e3 * two / tasks);
-  std::printf("throughput --jobs 2 / --jobs 1:      %.2f\n", one / two);
+
+  // The overhead: one thread a plan in both, so that only the batch's own work differs.
+  const fs::path single = dir / "single.jsonl";
+  std::ofstream(single) << manifest_text(tasks, iterations, 1);
+  const Timing loop = loop_seconds(sprout::read_manifest(single), 1);
+  const Timing one_single = batch_seconds(single, dir / "single", 1);
+  std::printf("plan_path loop, 1 thread:       %7.3f s wall, %7.3f s CPU\n", loop.wall, loop.cpu);
+  std::printf("batch run --jobs 1, 1 thread:   %7.3f s wall, %7.3f s CPU\n", one_single.wall,
+              one_single.cpu);
+  std::printf("overhead a task:                %7.2f ms wall, %7.2f ms CPU\n",
+              1e3 * (one_single.wall - loop.wall) / static_cast<double>(tasks),
+              1e3 * (one_single.cpu - loop.cpu) / static_cast<double>(tasks));
+
+  // Throughput: the tasks leave threads to batch run (cores / jobs a plan).
+  const fs::path manifest = dir / "tasks.jsonl";
+  std::ofstream(manifest) << manifest_text(tasks, iterations, 0);
+  const Timing one = batch_seconds(manifest, dir / "one", 1);
+  const Timing two = batch_seconds(manifest, dir / "two", 2);
+  std::printf("batch run --jobs 1 (%zu threads): %7.3f s wall, %7.3f s CPU\n", cores, one.wall,
+              one.cpu);
+  std::printf("batch run --jobs 2 (%zu thread):  %7.3f s wall, %7.3f s CPU\n",
+              std::max<std::size_t>(1, cores / 2), two.wall, two.cpu);
+  std::printf("throughput --jobs 2 / --jobs 1: %7.2f\n", one.wall / two.wall);
   fs::remove_all(dir);
   return 0;
 }
