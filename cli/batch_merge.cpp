@@ -63,6 +63,10 @@ int run(const MergeOptions& o) {
     throw InputError("DIR", "'" + o.dir + "' holds no manifest.jsonl: is it a batch's --out?");
   }
   if (o.ompl_log == "-") throw InputError("--ompl-log", "names a file (one per scenario)");
+  if (o.json == "-" && (o.out.empty() || o.out == "-")) {
+    throw InputError("--json",
+                     "'-' is stdout, which already holds the CSV table (give --out FILE)");
+  }
   std::vector<OutputFile> files = {{"--out", o.out, ""}};
   if (!o.json.empty()) files.push_back({"--json", o.json, ""});
   check_output_paths(files);

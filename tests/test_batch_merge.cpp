@@ -69,6 +69,9 @@ TEST_CASE("batch merge: one row per task, the same table from one job, two jobs 
   CHECK(without_seconds(c.csv("two")) == without_seconds(one));
   CHECK(without_seconds(c.csv("three")) == without_seconds(one));
   CHECK(without_seconds(one) != one);  // the times were there, and only they went
+  check_bad_input(run_sprout(c.dir, "batch merge " + in(c.dir, "one") + " --json -"),
+                  {"--json", "CSV"});
+  check_bad_input(run_sprout(c.dir, "batch merge " + in(c.dir, "nowhere")), {"manifest.jsonl"});
   // A task missing from the folder is a row marked missing, and the summary says so.
   fs::remove(c.dir.file("three/tasks/paper_gwo_none_s2.json"));
   c.merge("three");
