@@ -6,8 +6,10 @@
 #include <map>
 #include <set>
 
+#include "cli_runner.hpp"  // lines_of
 #include "sprout/base/input_error.hpp"
 #include "sprout/batch/manifest.hpp"
+#include "sprout/batch/merge_table.hpp"
 #include "sprout/batch/result_store.hpp"
 #include "sprout/batch/task_selection.hpp"
 #include "test_support.hpp"
@@ -166,4 +168,27 @@ TEST_CASE("batch results: written whole, read back only when they are a task's r
   CHECK(std::filesystem::exists(
       dir.file(".r.json.tmp-" + host + "-" + std::to_string(::getpid()) + "-7")));
   CHECK(std::filesystem::exists(dir.file(".r.json.tmp-otherhost-999999999-0")));
+}
+
+TEST_CASE("batch merge table: a reason with commas and quotes stays one CSV field") {
+  MergeTable table;
+  MergeRow row;
+  row.line = 3;
+  row.key = "a";
+  row.scenario = "dir/with,comma.json";
+  row.configuration = "mspgpp";
+  row.seeder = "mspgpp";
+  row.refine = "none";
+  row.status = "failed";
+  row.exit_code = 2;
+  row.reason = "line 3: set: \"k1\", not known";
+  table.rows.push_back(row);
+  const auto lines = test::lines_of(merge_csv(table));
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[1] ==
+        "3,a,\"dir/with,comma.json\",mspgpp,mspgpp,none,0,0,failed,2,,,,,,,,,,"
+        "\"line 3: set: \"\"k1\"\", not known\"");
+  const nlohmann::json j = merge_json(table);
+  CHECK(j.at("rows").at(0).at("reason") == row.reason);
+  CHECK_FALSE(j.at("rows").at(0).contains("feasible"));  // no plan: no plan's fields
 }
