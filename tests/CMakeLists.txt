@@ -56,6 +56,14 @@ if(SPROUT_BUILD_BENCHMARKS)
   target_compile_definitions(sprout_bench_scaling PRIVATE SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
   add_dependencies(sprout_bench_scaling sprout)
 endif()
+if(SPROUT_BUILD_BENCHMARKS)
+  # `sprout batch run` against the same plans in one loop of plan_path (docs/batch.md).
+  add_executable(sprout_bench_batch bench/batch_overhead_bench.cpp)
+  target_link_libraries(sprout_bench_batch PRIVATE sprout::batch sprout::plugins sprout::refine
+                        sprout_warnings)
+  target_compile_definitions(sprout_bench_batch PRIVATE SPROUT_CLI_PATH="$<TARGET_FILE:sprout>")
+  add_dependencies(sprout_bench_batch sprout)
+endif()
 
 # Wall-time limits, measured from outside: a separate binary that CTest runs alone (RUN_SERIAL),
 # because a timing needs the cores to itself. Not built under the sanitizers, whose slowdown is
@@ -153,3 +161,12 @@ if(NOT SPROUT_SANITIZE)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES SKIP_RETURN_CODE 77 LABELS browser)
 endif()
+
+# `sprout batch slurm` on a real one-node Slurm cluster (tests/slurm/cluster, on 127.0.0.1 under a
+# temporary folder), against the same manifest run in one process and by GNU parallel. Skipped
+# (exit 77, with the reason) without slurmctld, slurmd, sbatch, munged or parallel, or when not
+# root. About 45 s, most of it with both cores busy.
+add_test(NAME slurm.batch
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_batch.sh $<TARGET_FILE:sprout>)
+set_tests_properties(slurm.batch PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600
+                     LABELS slurm)
