@@ -1,10 +1,5 @@
 #include "sprout/bench/bench_harness.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
-#include "sprout/base/constants.hpp"
 #include "sprout/bench/run_statistics.hpp"
 #include "sprout/pipeline/planner.hpp"
 
