@@ -217,6 +217,9 @@ TEST_CASE("threat index: the refiners' reduced constraint set is unchanged") {
           CHECK(a.info()[c].kind == b.info()[c].kind);
           CHECK(a.info()[c].index == b.info()[c].index);
           CHECK(a.info()[c].threat == b.info()[c].threat);
+          if (a.info()[c].kind == ConstraintKind::threat_group) {
+            CHECK(a.group_threats(a.info()[c]) == b.group_threats(b.info()[c]));
+          }
         }
       });
 }

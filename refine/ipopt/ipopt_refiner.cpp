@@ -29,6 +29,7 @@ RefineProposal IpoptRefiner::propose(const Problem& problem, const Candidate& se
   c.margin = options_.margin;
   c.threat_activation = options_.threat_activation;
   c.bound_activation = options_.threat_activation;
+  c.threat_rows_per_segment = options_.threat_rows;
   c.maneuver_limits = options_.maneuver_limits;
   // The threat pairs near the seed's own path: far pairs cannot become active in a local
   // refinement, and dropping them keeps the problem small.
@@ -80,6 +81,9 @@ OptionTable<IpoptRefinerOptions> ipopt_options() {
       .real("threat_activation", &O::threat_activation, 0, 1e6,
             "constrain only the threat pairs, terrain and altitude rows within this of their limit "
             "along the seed's path, m")
+      .integer("threat_rows", &O::threat_rows, 0, 1000,
+               "threat rows of their own per segment, its nearest; the others share one "
+               "smooth-maximum row (0: a row for every pair)")
       .flag("maneuver_limits", &O::maneuver_limits,
             "also constrain yaw and pitch to the UAV's limits")
       .integer("stall_iterations", &O::stall_iterations, 0, 100000,

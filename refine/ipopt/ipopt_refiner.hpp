@@ -14,7 +14,10 @@ struct IpoptRefinerOptions {
   double tol = 1e-6;              // Ipopt's convergence tolerance
   double margin = 0.5;            // extra clearance from threats and terrain in g, m
   double threat_activation = 60;  // (threat, segment) pairs farther from the seed are dropped, m
-  bool maneuver_limits = false;   // also constrain yaw and pitch to the UAV's limits
+  // Rows of their own per segment for its nearest threats, the rest in one smooth-maximum row
+  // (ConstraintOptions::threat_rows_per_segment; 0: a row for every pair).
+  std::size_t threat_rows = 4;
+  bool maneuver_limits = false;  // also constrain yaw and pitch to the UAV's limits
   // Stop when the best feasible point has not improved by 0.1 % in this many iterations (three
   // times as many while it is no cheaper than the seed); 0: run until Ipopt's own test or the
   // budget. The surrogate is only piecewise smooth, so Ipopt seldom meets tol and would otherwise

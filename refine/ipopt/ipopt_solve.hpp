@@ -18,8 +18,8 @@ namespace sprout::ipopt {
 struct SolveSettings {
   double tol = 1e-6;
   std::size_t max_iter = 3000;
-  std::size_t max_evaluations = 0;  // eval_f calls; 0: no limit
-  double max_seconds = 0;           // wall time of the solve itself; 0: no limit
+  std::size_t max_evaluations = 0;      // eval_f calls; 0: no limit
+  double max_seconds = 0;               // wall time of the solve itself; 0: no limit
   const RunControl* control = nullptr;  // a stop request ends the solve at its next iteration
   // Stop when the best feasible surrogate value has not fallen by 0.1 % in this many iterations
   // (status "stalled"), three times as many while it is not below seed_z; 0: never.

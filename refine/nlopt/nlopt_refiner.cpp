@@ -64,6 +64,9 @@ OptionTable<NloptRefinerOptions> options_for(const Algorithm& a) {
         .real("threat_activation", &O::threat_activation, 0, 1e5,
               "constrain only the threat pairs, terrain and altitude rows of the starting "
               "spline within this of their limit, m")
+        .integer("threat_rows", &O::threat_rows, 0, 1000,
+                 "threat rows of their own per segment, its nearest; the others share one "
+                 "smooth-maximum row (0: a row for every pair)")
         .flag("maneuver_limits", &O::maneuver_limits,
               "also constrain yaw and pitch to the UAV's limits")
         .real("constraint_tol", &O::constraint_tol, 0, 1,
@@ -96,6 +99,7 @@ class NloptRefiner final : public Refiner {
       constraint_options_.margin = o.margin;
       constraint_options_.threat_activation = o.threat_activation;
       constraint_options_.bound_activation = o.threat_activation;
+      constraint_options_.threat_rows_per_segment = o.threat_rows;
       constraint_options_.maneuver_limits = o.maneuver_limits;
       settings_.constraint_tol = o.constraint_tol;
     }

@@ -31,8 +31,11 @@ struct NloptRefinerOptions {
   // meeting the continuous constraints also passes the exact model's node checks.
   double margin = 0.5;
   double threat_activation = 60;  // rows farther than this (m) from the starting spline are dropped
-  bool maneuver_limits = false;   // also constrain yaw and pitch
-  double constraint_tol = 1e-6;   // violation each constraint may keep at the end, m or rad
+  // Rows of their own per segment for its nearest threats, the rest in one smooth-maximum row
+  // (ConstraintOptions::threat_rows_per_segment; 0: a row for every pair).
+  std::size_t threat_rows = 4;
+  bool maneuver_limits = false;  // also constrain yaw and pitch
+  double constraint_tol = 1e-6;  // violation each constraint may keep at the end, m or rad
   // MMA and CCSAQ. NLopt's own 1e-14 can spend seconds on the dual problems of a few hundred
   // constraints: measured on the paper scenario, 1e-8 cut MMA's slowest candidate from 15 s to
   // 0.5 s and left the median Z as it was.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "sprout/base/constants.hpp"
 #include "sprout/path/check_nodes.hpp"
@@ -21,12 +22,48 @@ void put(double* g, std::size_t slot, const Vec3& v) {
   g[3 * slot + 2] += v.z();
 }
 
+// The distance from the continuous segment to the threat (a lower bound of every check node's l,
+// so g <= 0 implies every node is clear). The closest point's parameter t* moves with the
+// endpoints, but the distance is stationary in t there, so its gradient is (1-t*, t*) times the
+// unit vector from the threat. A cylinder's z limits clip t; at a clipped end this is exact in
+// value and only approximate in gradient.
+double clearance_deficit(const ThreatZone& zone, double margin, const Vec3& a, const Vec3& b,
+                         Vec3* ga, Vec3* gb) {
+  const double required = zone.radii.hard + margin;
+  Vec3 d = b - a, w = a - zone.center;
+  double t_lo = 0, t_hi = 1;
+  if (zone.shape == ThreatShape::cylinder) {
+    if (d.z() != 0) {
+      double t1 = (zone.z_min - a.z()) / d.z(), t2 = (zone.z_max - a.z()) / d.z();
+      t_lo = std::max(t_lo, std::min(t1, t2));
+      t_hi = std::min(t_hi, std::max(t1, t2));
+    } else if (a.z() < zone.z_min || a.z() > zone.z_max) {
+      t_hi = -1;
+    }
+    if (t_hi < t_lo) return -required;  // the segment passes above or below the cylinder
+    d.z() = 0;
+    w.z() = 0;
+  }
+  const double dd = d.squaredNorm();
+  const double t = std::clamp(dd > 0 ? -w.dot(d) / dd : 0.0, t_lo, t_hi);
+  const Vec3 q = w + t * d;
+  const double dist = q.norm();
+  if (ga && dist > 0) {
+    const Vec3 u = q / dist;  // d(dist)/d(closest point); g = required - dist
+    *ga = -(1 - t) * u;
+    *gb = -t * u;
+  }
+  return required - dist;
+}
+
 }  // namespace
 
 const char* to_string(ConstraintKind kind) {
   switch (kind) {
     case ConstraintKind::threat_clearance:
       return "threat_clearance";
+    case ConstraintKind::threat_group:
+      return "threat_group";
     case ConstraintKind::terrain_clearance:
       return "terrain_clearance";
     case ConstraintKind::altitude_min:
@@ -59,12 +96,7 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
     // The index leaves out threats beyond threat_activation of their radii (threat_index.hpp).
     const auto& near = options_.active_near;
     threats_near(s, near[j], near[j + 1], options_.threat_activation, candidates);
-    for (const std::size_t o : candidates) {
-      const double gap =
-          segment_distance_lower_bound(s.zones[o], near[j], near[j + 1]) - s.zones[o].radii.hard;
-      if (gap > options_.threat_activation) continue;
-      info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
-    }
+    add_threat_rows(j, candidates);
   }
   // Rows whose starting value leaves more than bound_activation of slack are dropped, like the
   // far threat pairs: a local refinement does not move a path that far.
@@ -102,6 +134,41 @@ PathConstraints::PathConstraints(const Scenario& s, std::size_t n, ConstraintOpt
   for (const auto& c : info_) offsets_.push_back(offsets_.back() + 3 * c.waypoint_count);
 }
 
+// Segment j's rows for the threats within threat_activation of active_near's segment j: one per
+// threat, in threat order, or, beyond threat_rows_per_segment of them, rows for the nearest and
+// one group row for the rest.
+void PathConstraints::add_threat_rows(std::size_t j, const std::vector<std::size_t>& candidates) {
+  const auto& near = options_.active_near;
+  thread_local std::vector<std::pair<double, std::size_t>> in_reach;  // (gap, threat)
+  in_reach.clear();
+  for (const std::size_t o : candidates) {
+    const ThreatZone& zone = scenario_.zones[o];
+    const double gap = segment_distance_lower_bound(zone, near[j], near[j + 1]) - zone.radii.hard;
+    if (gap <= options_.threat_activation) in_reach.emplace_back(gap, o);
+  }
+  const std::size_t own = options_.threat_rows_per_segment;
+  if (own == 0 || in_reach.size() <= own) {
+    for (const auto& [gap, o] : in_reach) {
+      info_.push_back({ConstraintKind::threat_clearance, j, o, j, 2});
+    }
+    return;
+  }
+  // The own-row threats: the `own` smallest gaps (ties to the lower index), then threat order.
+  std::vector<std::pair<double, std::size_t>> nearest = in_reach;
+  std::nth_element(nearest.begin(), nearest.begin() + static_cast<long>(own - 1), nearest.end());
+  const auto cut = nearest[own - 1];
+  std::vector<std::size_t> grouped;
+  for (const auto& pair : in_reach) {
+    if (pair <= cut) {
+      info_.push_back({ConstraintKind::threat_clearance, j, pair.second, j, 2});
+    } else {
+      grouped.push_back(pair.second);
+    }
+  }
+  info_.push_back({ConstraintKind::threat_group, j, groups_.size(), j, 2});
+  groups_.push_back(std::move(grouped));
+}
+
 void PathConstraints::evaluate(const Waypoints& path, double* values, double* jacobian) const {
   if (path.size() != waypoints_) {
     throw std::invalid_argument("PathConstraints::evaluate: wrong number of waypoints");
@@ -113,6 +180,9 @@ void PathConstraints::evaluate(const Waypoints& path, double* values, double* ja
     switch (k.kind) {
       case ConstraintKind::threat_clearance:
         values[c] = threat_clearance(k, path, g);
+        break;
+      case ConstraintKind::threat_group:
+        values[c] = threat_group(k, path, g);
         break;
       case ConstraintKind::terrain_clearance:
         values[c] = terrain_clearance(k, path, g);
@@ -131,41 +201,42 @@ void PathConstraints::evaluate(const Waypoints& path, double* values, double* ja
   }
 }
 
-// The distance from the continuous segment to the threat (a lower bound of every check node's l,
-// so g <= 0 implies every node is clear). The closest point's parameter t* moves with the
-// endpoints, but the distance is stationary in t there, so its gradient is (1-t*, t*) times the
-// unit vector from the threat. A cylinder's z limits clip t; at a clipped end this is exact in
-// value and only approximate in gradient.
 double PathConstraints::threat_clearance(const ConstraintInfo& c, const Waypoints& p,
                                          double* g) const {
-  const ThreatZone& zone = scenario_.zones[c.threat];
-  const double required = zone.radii.hard + options_.margin;
-  const Vec3& a = p[c.index];
-  const Vec3& b = p[c.index + 1];
-  Vec3 d = b - a, w = a - zone.center;
-  double t_lo = 0, t_hi = 1;
-  if (zone.shape == ThreatShape::cylinder) {
-    if (d.z() != 0) {
-      double t1 = (zone.z_min - a.z()) / d.z(), t2 = (zone.z_max - a.z()) / d.z();
-      t_lo = std::max(t_lo, std::min(t1, t2));
-      t_hi = std::min(t_hi, std::max(t1, t2));
-    } else if (a.z() < zone.z_min || a.z() > zone.z_max) {
-      t_hi = -1;
+  Vec3 ga = Vec3::Zero(), gb = Vec3::Zero();
+  const double value = clearance_deficit(scenario_.zones[c.threat], options_.margin, p[c.index],
+                                         p[c.index + 1], g ? &ga : nullptr, g ? &gb : nullptr);
+  put(g, 0, ga);
+  put(g, 1, gb);
+  return value;
+}
+
+// Log-sum-exp over the group's threats of their threat_clearance values: a smooth maximum that
+// is never below the true one, with the gradient each threat's share of the sum weights.
+double PathConstraints::threat_group(const ConstraintInfo& c, const Waypoints& p, double* g) const {
+  const std::vector<std::size_t>& threats = groups_[c.threat];
+  const double rho = options_.group_sharpness;
+  thread_local std::vector<double> v;
+  thread_local std::vector<Vec3> ga, gb;
+  v.resize(threats.size());
+  ga.assign(threats.size(), Vec3::Zero());
+  gb.assign(threats.size(), Vec3::Zero());
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < threats.size(); ++k) {
+    v[k] = clearance_deficit(scenario_.zones[threats[k]], options_.margin, p[c.index],
+                             p[c.index + 1], g ? &ga[k] : nullptr, g ? &gb[k] : nullptr);
+    top = std::max(top, v[k]);
+  }
+  double sum = 0;
+  for (std::size_t k = 0; k < threats.size(); ++k) sum += std::exp(rho * (v[k] - top));
+  if (g) {
+    for (std::size_t k = 0; k < threats.size(); ++k) {
+      const double share = std::exp(rho * (v[k] - top)) / sum;
+      put(g, 0, share * ga[k]);
+      put(g, 1, share * gb[k]);
     }
-    if (t_hi < t_lo) return -required;  // the segment passes above or below the cylinder
-    d.z() = 0;
-    w.z() = 0;
   }
-  const double dd = d.squaredNorm();
-  const double t = std::clamp(dd > 0 ? -w.dot(d) / dd : 0.0, t_lo, t_hi);
-  const Vec3 q = w + t * d;
-  const double dist = q.norm();
-  if (g && dist > 0) {
-    const Vec3 u = q / dist;  // d(dist)/d(closest point); g = required - dist
-    put(g, 0, -(1 - t) * u);
-    put(g, 1, -t * u);
-  }
-  return required - dist;
+  return top + std::log(sum) / rho;
 }
 
 // Log-sum-exp over the check nodes of v_k = terrain(x_k, y_k) + R_u + margin - z_k.

@@ -13,6 +13,7 @@ namespace sprout {
 
 enum class ConstraintKind {
   threat_clearance,   // (R_hard + margin) - distance from segment j to threat o
+  threat_group,       // smooth max of threat_clearance over segment j's farther threats (below)
   terrain_clearance,  // smooth max over segment j's check nodes of terrain + R_u + margin - z
   altitude_min,       // h_min - altitude of interior waypoint i
   altitude_max,       // altitude of interior waypoint i - h_max
@@ -31,6 +32,14 @@ struct ConstraintOptions {
   // threat_activation metres of the threat's hard radius (the refiners' reduced constraint set).
   Waypoints active_near;
   double threat_activation = 100.0;
+  // With active_near: a segment near more threats than threat_rows_per_segment keeps a row of its
+  // own for that many, the nearest (by their gap to active_near's segment), and one threat_group
+  // row for the others: their log-sum-exp with sharpness group_sharpness (1/m), which
+  // over-estimates the largest by at most ln(count) / group_sharpness, erring on the safe side.
+  // So the rows grow with the segments, not with the threats around them (SLSQP's subproblem is
+  // dense in its rows). 0: a row for every pair.
+  std::size_t threat_rows_per_segment = 4;
+  double group_sharpness = 10.0;
   // With active_near: keep only the terrain rows of the segments of that path that come within
   // this of terrain + R_u, and the altitude rows of its waypoints within this of h_min / h_max
   // (infinity: every row).
@@ -40,7 +49,7 @@ struct ConstraintOptions {
 struct ConstraintInfo {
   ConstraintKind kind;
   std::size_t index;           // segment j, or waypoint i
-  std::size_t threat;          // threat o (threat_clearance only)
+  std::size_t threat;          // threat o (threat_clearance); its group (threat_group)
   std::size_t first_waypoint;  // the gradient block covers waypoints [first, first + count)
   std::size_t waypoint_count;
 };
@@ -53,6 +62,10 @@ class PathConstraints {
   std::size_t size() const { return info_.size(); }
   std::size_t waypoints() const { return waypoints_; }
   const std::vector<ConstraintInfo>& info() const { return info_; }
+  // The threats a threat_group row covers, in threat order.
+  const std::vector<std::size_t>& group_threats(const ConstraintInfo& c) const {
+    return groups_.at(c.threat);
+  }
   // Offset of constraint c's gradient block (3 * waypoint_count doubles) in the jacobian buffer.
   std::size_t jacobian_offset(std::size_t c) const { return offsets_[c]; }
   std::size_t jacobian_size() const { return offsets_.empty() ? 0 : offsets_.back(); }
@@ -63,6 +76,8 @@ class PathConstraints {
 
  private:
   double threat_clearance(const ConstraintInfo& c, const Waypoints& p, double* g) const;
+  double threat_group(const ConstraintInfo& c, const Waypoints& p, double* g) const;
+  void add_threat_rows(std::size_t segment, const std::vector<std::size_t>& candidates);
   double terrain_clearance(const ConstraintInfo& c, const Waypoints& p, double* g) const;
   double altitude_bound(const ConstraintInfo& c, const Waypoints& p, double* g) const;
   double yaw_limit(const ConstraintInfo& c, const Waypoints& p, double* g) const;
@@ -72,7 +87,8 @@ class PathConstraints {
   std::size_t waypoints_;
   ConstraintOptions options_;
   std::vector<ConstraintInfo> info_;
-  std::vector<std::size_t> offsets_;  // size() + 1 entries
+  std::vector<std::vector<std::size_t>> groups_;  // the threats of each threat_group row
+  std::vector<std::size_t> offsets_;              // size() + 1 entries
 };
 
 }  // namespace sprout
