@@ -17,6 +17,7 @@
 #include "common_options.hpp"
 #include "run_watch.hpp"
 #include "sprout/base/input_error.hpp"
+#include "sprout/base/parallel_for.hpp"
 #include "sprout/batch/result_store.hpp"
 #include "sprout/batch/task_selection.hpp"
 
@@ -143,7 +144,7 @@ int run(const RunOptions& o) {
     }
   }
 
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t cores = available_cores();  // a Slurm allocation's, not the node's
   const std::size_t jobs = std::max<std::size_t>(
       1, std::min(o.jobs == 0 ? cores : o.jobs, std::max<std::size_t>(1, pending.size())));
   const std::size_t threads = std::max<std::size_t>(1, cores / jobs);

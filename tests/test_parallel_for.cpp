@@ -1,5 +1,6 @@
 // parallel_for: every index once, the caller's results by index, and errors as a loop's.
 #include <doctest/doctest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -63,4 +64,21 @@ TEST_CASE("parallel_for starts nothing new after a failure on one thread") {
                                }),
                   std::logic_error);
   CHECK(ran == std::vector<int>{1, 1, 1, 0, 0, 0});
+}
+
+TEST_CASE("parallel_for: one per core means the cores this thread may run on") {
+  cpu_set_t before;
+  CPU_ZERO(&before);
+  REQUIRE(sched_getaffinity(0, sizeof before, &before) == 0);
+  CHECK(sprout::available_cores() == static_cast<std::size_t>(CPU_COUNT(&before)));
+  int first = 0;
+  while (!CPU_ISSET(first, &before)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  REQUIRE(sched_setaffinity(0, sizeof one, &one) == 0);  // as `taskset -c` or a 1-CPU job would
+  CHECK(sprout::available_cores() == 1);
+  CHECK(sprout::worker_count(0, 8) == 1);
+  REQUIRE(sched_setaffinity(0, sizeof before, &before) == 0);
+  CHECK(sprout::available_cores() == static_cast<std::size_t>(CPU_COUNT(&before)));
 }

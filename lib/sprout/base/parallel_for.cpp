@@ -1,5 +1,7 @@
 #include "sprout/base/parallel_for.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -15,8 +17,18 @@ thread_local bool in_parallel_task = false;
 
 }  // namespace
 
+std::size_t available_cores() {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+    const int count = CPU_COUNT(&allowed);
+    if (count > 0) return static_cast<std::size_t>(count);
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 std::size_t worker_count(std::size_t threads, std::size_t n) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = available_cores();
   return std::max<std::size_t>(1, std::min(threads, n));
 }
 

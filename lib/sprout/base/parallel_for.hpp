@@ -19,4 +19,9 @@ void parallel_for(std::size_t n, std::size_t threads, const std::function<void(s
 // The threads parallel_for uses for n tasks when asked for `threads` (0: one per core).
 std::size_t worker_count(std::size_t threads, std::size_t n);
 
+// The cores this process may run on, at least 1: its CPU affinity (what a Slurm allocation, a
+// cpuset or `taskset` grants), not the machine's core count, so that "one thread per core" does
+// not crowd a one-CPU job on a 64-core node with 64 threads.
+std::size_t available_cores();
+
 }  // namespace sprout

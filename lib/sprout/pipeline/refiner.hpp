@@ -99,7 +99,7 @@ class Refiner {
 };
 
 // How many threads refine() uses for `candidates` candidates when asked for `threads`
-// (0: std::thread::hardware_concurrency(), at least 1): never more than the candidates, and 1
+// (0: available_cores(), at least 1): never more than the candidates, and 1
 // when the refiner is not thread_safe(). At least 1.
 std::size_t refine_threads(const Refiner& refiner, std::size_t threads, std::size_t candidates);
 // The most threads the front ends accept (--threads, Python's threads): far above any core
