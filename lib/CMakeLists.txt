@@ -48,6 +48,9 @@ target_link_libraries(sprout_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads 
 # Boost.Geometry's R-tree (scenario/threat_index.cpp): header-only and included by that file
 # alone, so the package needs Boost's headers at build time only.
 target_include_directories(sprout_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+# Boost 1.74's geometry headers include a header it has since deprecated; the #pragma message it
+# prints on every build is about Boost, not sprout.
+target_compile_definitions(sprout_core PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 
 # expat reads GPX path files (io/path_gpx.cpp): the XML parser GDAL itself links (Debian:
 # libexpat1-dev, which libgdal-dev depends on).
