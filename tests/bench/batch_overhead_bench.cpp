@@ -2,9 +2,11 @@
 // planned in one loop of plan_path() in this process, then run by `sprout batch run` as a user
 // runs it (one process, --jobs J); the difference per task is the batch's overhead: the process,
 // the manifest check, set-up, the result JSON and its file. Then --jobs 2 against --jobs 1.
-//   sprout_bench_batch [TASKS [ITERATIONS]]   (default 200 tasks of paper at 50 iterations)
+//   sprout_bench_batch [TASKS [ITERATIONS [ROUNDS]]]   (default: 200 tasks of paper at 50
+//   iterations, 3 rounds of the throughput comparison)
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "sprout/batch/manifest.hpp"
 #include "sprout/io/scenario_io.hpp"
@@ -107,6 +110,7 @@ Timing batch_seconds(const fs::path& manifest, const fs::path& out, std::size_t 
 int main(int argc, char** argv) {
   const std::size_t tasks = argc > 1 ? std::stoul(argv[1]) : 200;
   const std::size_t iterations = argc > 2 ? std::stoul(argv[2]) : 50;
+  const std::size_t rounds = std::max<std::size_t>(1, argc > 3 ? std::stoul(argv[3]) : 3);
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   std::random_device rd;
   const fs::path dir = fs::temp_directory_path() / ("sprout-bench-batch-" + std::to_string(rd()));
@@ -126,16 +130,28 @@ int main(int argc, char** argv) {
               1e3 * (one_single.wall - loop.wall) / static_cast<double>(tasks),
               1e3 * (one_single.cpu - loop.cpu) / static_cast<double>(tasks));
 
-  // Throughput: the tasks leave threads to batch run (cores / jobs a plan).
+  // Throughput: the batch's scaling over the cores, so the same one-thread plans in both; rounds
+  // alternate --jobs 1 and --jobs 2, so that a change in the machine's speed (another tenant on the
+  // host) falls on both, and the median of the rounds' ratios is the figure.
+  std::vector<double> ratios;
+  for (std::size_t round = 1; round <= rounds; ++round) {
+    const Timing one = batch_seconds(single, dir / "one", 1);
+    const Timing two = batch_seconds(single, dir / "two", 2);
+    ratios.push_back(one.wall / two.wall);
+    std::printf("round %zu: --jobs 1 %7.3f s wall, %7.3f s CPU; --jobs 2 %7.3f s wall, %7.3f s CPU; "
+                "ratio %.2f\n",
+                round, one.wall, one.cpu, two.wall, two.cpu, ratios.back());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("throughput --jobs 2 / --jobs 1, one thread a plan: median %.2f of %zu round(s)\n",
+              ratios[ratios.size() / 2], ratios.size());
+
+  // What a user gets without fixing threads: --jobs 1 gives its plan every core.
   const fs::path manifest = dir / "tasks.jsonl";
   std::ofstream(manifest) << manifest_text(tasks, iterations, 0);
-  const Timing one = batch_seconds(manifest, dir / "one", 1);
-  const Timing two = batch_seconds(manifest, dir / "two", 2);
-  std::printf("batch run --jobs 1 (%zu threads): %7.3f s wall, %7.3f s CPU\n", cores, one.wall,
-              one.cpu);
-  std::printf("batch run --jobs 2 (%zu thread):  %7.3f s wall, %7.3f s CPU\n",
-              std::max<std::size_t>(1, cores / 2), two.wall, two.cpu);
-  std::printf("throughput --jobs 2 / --jobs 1: %7.2f\n", one.wall / two.wall);
+  const Timing shared = batch_seconds(manifest, dir / "shared", 1);
+  std::printf("batch run --jobs 1, %zu threads a plan: %7.3f s wall, %7.3f s CPU\n", cores,
+              shared.wall, shared.cpu);
   fs::remove_all(dir);
   return 0;
 }
