@@ -15,6 +15,7 @@
 #include "finite_number.hpp"
 #include "library_words.hpp"
 #include "output.hpp"
+#include "run_watch.hpp"
 #include "scenario_argument.hpp"
 #include "sprout/base/input_error.hpp"
 #include "sprout/io/scenario_io.hpp"
@@ -105,7 +106,11 @@ int run_pareto(const ParetoOptions& o) {
   for (const auto& t : problem.objective->terms()) scenario_weights.push_back(t.weight);
   const std::vector<double> weights = parse_weights(o.weights, scenario_weights);
 
-  const pagmo_adapter::ParetoResult result = pagmo.pareto_front(problem, request);
+  // The run on a watched thread: a progress line, and Ctrl-C or SIGTERM ends it after the
+  // current generation with the front of the population reached (docs/cli.md).
+  RunWatch watch(o.common);
+  pagmo_adapter::ParetoResult result;
+  watch.run([&] { result = pagmo.pareto_front(problem, request, &watch.control()); });
 
   // Every file is rendered before the first is written; each is written whole or not at all.
   nlohmann::json doc = pagmo.pareto_json(result, weights);
@@ -113,6 +118,8 @@ int run_pareto(const ParetoOptions& o) {
   doc["algorithm"] = o.algorithm;
   doc["seed"] = o.seed;
   doc["generations"] = o.generations;
+  doc["generations_run"] = result.generations;
+  doc["interrupted"] = result.interrupted;
   doc["status"] = result.front.empty() ? "no feasible member" : "front";
   std::vector<std::pair<std::string, std::string>> files = {
       {"front.json", doc.dump(1) + "\n"},
@@ -159,8 +166,11 @@ int run_pareto(const ParetoOptions& o) {
         weighted, best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
         best.evaluation.total, result.evaluations, result.seconds, files.size(), out.c_str());
   }
-  summary_stream(o.common) << line;
-  return result.front.empty() ? 1 : 0;
+  summary_stream(o.common) << (result.interrupted ? "interrupted after generation " +
+                                                       std::to_string(result.generations) + ": "
+                                                 : std::string())
+                           << line;
+  return watch.exit_code(result.front.empty() ? 1 : 0);
 }
 
 #else

@@ -50,6 +50,7 @@ std::string stage_text(const Progress& p) {
   if (p.stage == "seed") return "seeding, iteration " + of;
   if (p.stage == "shortcut") return "shortcut of " + std::to_string(p.steps) + " candidate(s)";
   if (p.stage == "refine") return "refinement, " + of + " candidate(s) done";
+  if (p.stage == "pareto") return "generation " + of;
   return p.stage + " " + of;
 }
 

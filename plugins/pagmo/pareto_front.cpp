@@ -21,9 +21,14 @@ namespace {
 constexpr std::size_t kMaxParetoGenerations = 1000000;
 constexpr std::size_t kMaxParetoPopulation = 100000;
 
+// The algorithm evolves one generation a call, so that a stop request is heard and progress
+// reported between generations. Its random engine lives in the algorithm object and carries on
+// from call to call; what a call starts afresh is pagmo's own bookkeeping: NSGA-II's parent
+// shuffles restart from the identity, MOEA/D's ideal point from the population. The run is
+// therefore another draw of the same algorithm than one call of G generations, as deterministic.
 pagmo::algorithm make_algorithm(const ParetoRequest& r) {
   const unsigned seed = pagmo_seed(r.seed, 1);
-  const auto gen = static_cast<unsigned>(r.generations);
+  const unsigned gen = 1;
   if (r.algorithm == "nsga2") {
     // pagmo's defaults (crossover 0.95, eta_c 10, mutation 0.01, eta_m 50).
     return pagmo::algorithm(pagmo::nsga2(gen, 0.95, 10., 0.01, 50., seed));
@@ -40,6 +45,24 @@ bool same_objectives(const std::vector<double>& a, const std::vector<double>& b)
     if (std::fabs(a[i] - b[i]) > 1e-9 * std::max(1.0, std::fabs(a[i]))) return false;
   }
   return true;
+}
+
+// The least weighted sum of the population's feasible members: in the penalty form a feasible
+// member's objectives are its exact terms, and an infeasible one's exceed every term's bound.
+double best_feasible_z(const pagmo::population& pop, const PathProblem& udp,
+                       const std::vector<double>& weights) {
+  const std::vector<double>& bounds = udp.model().term_bounds();
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : pop.get_f()) {
+    double z = 0;
+    bool feasible = true;
+    for (std::size_t i = 0; i < f.size() && feasible; ++i) {
+      feasible = f[i] <= bounds[i];
+      z += weights[i] * f[i];
+    }
+    if (feasible) best = std::min(best, z);
+  }
+  return best;
 }
 
 }  // namespace
@@ -59,7 +82,8 @@ void check_pareto_request(const ParetoRequest& r) {
   }
 }
 
-ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request) {
+ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request,
+                          RunControl* control) {
   check_pareto_request(request);
   // Every term is an objective of the front, whatever its weight: an unbounded one would let an
   // infeasible path stand beside the feasible ones (term_bounds.hpp).
@@ -75,12 +99,23 @@ ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request) 
   pagmo::population pop =
       initial_population(prob, udp, request.population,
                          request.uniform_init ? Start::uniform : Start::detours, request.seed);
-  pop = make_algorithm(request).evolve(pop);
-
   ParetoResult result;
   for (const auto& t : problem.objective->terms()) {
     result.objective_names.push_back(t.term->name());
     result.weights.push_back(t.weight);
+  }
+  pagmo::algorithm algorithm = make_algorithm(request);
+  while (result.generations < request.generations) {
+    if (stop_requested(control)) {
+      result.interrupted = true;
+      break;
+    }
+    pop = algorithm.evolve(pop);
+    ++result.generations;
+    if (control) {
+      report_stage(control, "pareto", result.generations, request.generations,
+                   best_feasible_z(pop, udp, result.weights));
+    }
   }
   result.evaluations = pop.get_problem().get_fevals();
   result.population = pop.size();

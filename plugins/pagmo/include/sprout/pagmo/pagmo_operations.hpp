@@ -18,7 +18,8 @@ namespace sprout::pagmo_adapter {
 // reach the library through sprout_pagmo_add_seeders (sprout/extension/pagmo_module.hpp).
 struct PagmoOperations {
   void (*check_pareto_request)(const ParetoRequest& request);
-  ParetoResult (*pareto_front)(const Problem& problem, const ParetoRequest& request);
+  ParetoResult (*pareto_front)(const Problem& problem, const ParetoRequest& request,
+                               RunControl* control);
   std::size_t (*weighted_optimum)(const ParetoResult& result, const std::vector<double>& weights);
   nlohmann::json (*pareto_json)(const ParetoResult& result, const std::vector<double>& weights);
   std::string (*pareto_members_csv)(const ParetoResult& result, const std::vector<double>& weights);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sprout/base/run_control.hpp"
 #include "sprout/pipeline/seeder.hpp"
 
 namespace sprout::pagmo_adapter {
@@ -34,14 +35,20 @@ struct ParetoResult {
   std::size_t weighted_optimum = 0;  // index into front of the least sum b_i Z_i (when not empty)
   std::size_t evaluations = 0;       // fitness evaluations, initial population included
   std::size_t feasible_in_population = 0, population = 0;
+  std::size_t generations = 0;  // run: the request's, or fewer when a stop request cut it short
+  bool interrupted = false;     // a stop request ended the run; the front is of its last population
   double seconds = 0;
 };
 
 // Throws InputError naming --algorithm, --population or --generations when the request is one
 // the algorithm refuses.
 void check_pareto_request(const ParetoRequest& request);
-// check_pareto_request, then the run. Deterministic in (problem, request).
-ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request);
+// check_pareto_request, then the run, one generation at a time: after each, `control` (when given)
+// hears stage "pareto", generation g of G and the least Z of the population's feasible members,
+// and a stop request ends the run with the front of the population reached. Deterministic in
+// (problem, request) for runs that are not stopped.
+ParetoResult pareto_front(const Problem& problem, const ParetoRequest& request,
+                          RunControl* control = nullptr);
 // Index into result.front of the least sum_i weights_i Z_i (weights: one per objective).
 std::size_t weighted_optimum(const ParetoResult& result, const std::vector<double>& weights);
 
