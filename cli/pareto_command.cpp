@@ -166,10 +166,10 @@ int run_pareto(const ParetoOptions& o) {
         weighted, best.objectives[0], best.objectives[1], best.objectives[2], best.objectives[3],
         best.evaluation.total, result.evaluations, result.seconds, files.size(), out.c_str());
   }
-  summary_stream(o.common) << (result.interrupted ? "interrupted after generation " +
-                                                       std::to_string(result.generations) + ": "
-                                                 : std::string())
-                           << line;
+  const std::string cut_short = result.interrupted ? "interrupted after generation " +
+                                                         std::to_string(result.generations) + ": "
+                                                   : "";
+  summary_stream(o.common) << cut_short << line;
   return watch.exit_code(result.front.empty() ? 1 : 0);
 }
 

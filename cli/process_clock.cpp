@@ -14,12 +14,13 @@ std::optional<std::chrono::steady_clock::time_point>& process_start() {
 
 }  // namespace
 
-void mark_process_start() { process_start() = std::chrono::steady_clock::now(); }
+void mark_process_start() {
+  process_start() = std::chrono::steady_clock::now();
+}
 
 double seconds_since_process_start() {
   if (!process_start()) return 0;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - *process_start())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - *process_start()).count();
 }
 
 double plan_time_left(double limit) {

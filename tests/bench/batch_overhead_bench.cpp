@@ -138,9 +138,10 @@ int main(int argc, char** argv) {
     const Timing one = batch_seconds(single, dir / "one", 1);
     const Timing two = batch_seconds(single, dir / "two", 2);
     ratios.push_back(one.wall / two.wall);
-    std::printf("round %zu: --jobs 1 %7.3f s wall, %7.3f s CPU; --jobs 2 %7.3f s wall, %7.3f s CPU; "
-                "ratio %.2f\n",
-                round, one.wall, one.cpu, two.wall, two.cpu, ratios.back());
+    std::printf(
+        "round %zu: --jobs 1 %7.3f s wall, %7.3f s CPU; --jobs 2 %7.3f s wall, %7.3f s CPU; "
+        "ratio %.2f\n",
+        round, one.wall, one.cpu, two.wall, two.cpu, ratios.back());
   }
   std::sort(ratios.begin(), ratios.end());
   std::printf("throughput --jobs 2 / --jobs 1, one thread a plan: median %.2f of %zu round(s)\n",

@@ -59,8 +59,8 @@ TEST_CASE("pareto progress: SIGINT and SIGTERM stop sprout pareto, which writes 
     CAPTURE(signal);
     const test::TempDir dir;
     const std::string out = dir.file("front").string();
-    test::BackgroundSprout run(dir, {"pareto", "paper", "--generations", "1000000", "--progress",
-                                     "--out", out});
+    test::BackgroundSprout run(
+        dir, {"pareto", "paper", "--generations", "1000000", "--progress", "--out", out});
     REQUIRE(run.wait_for_stderr("generation ", 120));
     run.send(signal);
     const int code = run.wait();

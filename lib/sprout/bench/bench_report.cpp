@@ -126,7 +126,7 @@ std::string bench_convergence_svg(const BenchResult& r, const std::string& scena
   for (const auto& s : r.summaries) {
     if (s.scenario == scenario) series.push_back({s.seeder, s.median_history});
   }
-  return convergence_svg("median best Z per iteration: " + scenario, series);
+  return convergence_svg("median Z of the first-ranked path per iteration: " + scenario, series);
 }
 
 std::string bench_top_view_svg(const BenchResult& r, const Scenario& scenario) {

@@ -18,7 +18,8 @@ std::string bench_markdown(const BenchResult& result);
 std::string bench_csv(const BenchResult& result);
 // Everything, histories and best paths included, and a run's message when it has one.
 nlohmann::json bench_json(const BenchResult& result);
-// The median best Z per iteration, one line per seeder (Fig. 10), for one scenario.
+// The median over runs of the first-ranked path's Z per iteration (not a running best: PGPP
+// ranks by length), one line per seeder (Fig. 10), for one scenario.
 std::string bench_convergence_svg(const BenchResult& result, const std::string& scenario);
 // Each seeder's best path over the terrain with the threat circles (Fig. 11), for one scenario.
 std::string bench_top_view_svg(const BenchResult& result, const Scenario& scenario);
