@@ -165,8 +165,12 @@ endif()
 # `sprout batch slurm` on a real one-node Slurm cluster (tests/slurm/cluster, on 127.0.0.1 under a
 # temporary folder), against the same manifest run in one process and by GNU parallel. Skipped
 # (exit 77, with the reason) without slurmctld, slurmd, sbatch, munged or parallel, or when not
-# root. About 45 s, most of it with both cores busy.
-add_test(NAME slurm.batch
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_batch.sh $<TARGET_FILE:sprout>)
-set_tests_properties(slurm.batch PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600
-                     LABELS slurm)
+# root. About 45 s, most of it with both cores busy. Not in the sanitized suite: what it adds to
+# the batch suites (test_batch_*.cpp, which run there) is the daemons and the scripts, which the
+# sanitizers do not see, and under them it takes 130 s of both cores.
+if(NOT SPROUT_SANITIZE)
+  add_test(NAME slurm.batch
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_batch.sh $<TARGET_FILE:sprout>)
+  set_tests_properties(slurm.batch PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600
+                       LABELS slurm)
+endif()
