@@ -43,7 +43,17 @@ TEST_CASE("fuzz corpus: every scenario input is accepted or refused as bad input
 }
 
 TEST_CASE("fuzz corpus: every path input is accepted or refused as bad input") {
-  replay("path", sprout::fuzz::path_input);
+  replay("path", [](const std::string& text) { (void)sprout::fuzz::path_input(text); });
+}
+
+TEST_CASE("fuzz corpus: the GPX and GeoJSON seeds reach the evaluation, through the frame") {
+  // Without the stand-in frame both would be refused at once (GPX needs a scenario with "geo"),
+  // and the fuzzer would never get past their first element.
+  const auto dir = std::filesystem::path(SPROUT_SOURCE_DIR) / "tests/fuzz/corpus/path";
+  for (const char* seed : {"seed-track.gpx", "seed-line.geojson"}) {
+    CAPTURE(seed);
+    CHECK(sprout::fuzz::path_input(read_text(dir / seed)));
+  }
 }
 
 TEST_CASE("fuzz corpus: every DEM input is read or refused as bad input") {

@@ -42,14 +42,16 @@ double check_nodes(const Scenario& s, const Waypoints& path) {
   return nodes;
 }
 
-// The evaluation the command line would report; its JSON must be writable.
-void evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const Waypoints& path) {
-  if (check_nodes(*scenario, path) > kMaxFuzzedCheckNodes) return;
+// The evaluation the command line would report; its JSON must be writable. False when the path
+// is too long to evaluate here.
+bool evaluate_and_report(const std::shared_ptr<const Scenario>& scenario, const Waypoints& path) {
+  if (check_nodes(*scenario, path) > kMaxFuzzedCheckNodes) return false;
   const Objective objective(scenario);
   const Evaluation e = objective.evaluate(path);
   // (A feasible path may still cost +inf: huge weights overflow, which is the user's business.)
   require(e.feasible || std::isinf(e.total), "an infeasible path costs +inf");
   (void)evaluation_to_json(e).dump();
+  return true;
 }
 
 // Rasters of more values or bands than this are not read. The reader handles them correctly (the
@@ -70,6 +72,24 @@ bool declares_large_raster(const std::string& file) {
   GDALClose(dataset);
   return values > kMaxFuzzedValues || bands > kMaxFuzzedBands;
 }
+
+// GPX and GeoJSON paths are read only for a scenario with "geo". This frame stands in for one (a
+// plane tangent at paper-geo's origin, 1e5 m a degree; the real one is GeographicLib's, in the
+// mission library, which the fuzzers do not link), so that both parsers and their conversion to
+// x, y, z are fuzzed as well as the CSV and JSON readers.
+class TangentPlaneFrame final : public GeoFrame {
+ public:
+  GeoPoint to_geodetic(const Vec3& p) const override {
+    return {kLat + p.y() / kMetresPerDegree, kLon + p.x() / kMetresPerDegree, p.z()};
+  }
+  Vec3 to_local(const GeoPoint& g) const override {
+    return {(g.lon_deg - kLon) * kMetresPerDegree, (g.lat_deg - kLat) * kMetresPerDegree,
+            g.alt_amsl};
+  }
+
+ private:
+  static constexpr double kLat = -10.509, kLon = 105.6096, kMetresPerDegree = 1e5;
+};
 
 const std::shared_ptr<const Scenario>& paper() {
   static const auto scenario = std::make_shared<const Scenario>(resolve_scenario("paper"));
@@ -105,18 +125,21 @@ void scenario_input(const std::string& text) {
     throw std::logic_error(std::string("an accepted scenario's JSON is refused: ") + e.what());
   }
   auto scenario = std::make_shared<const Scenario>(std::move(s));
-  evaluate_and_report(scenario, straight_path(*scenario, scenario->evaluation.samples));
+  (void)evaluate_and_report(scenario, straight_path(*scenario, scenario->evaluation.samples));
 }
 
-void path_input(const std::string& text) {
+bool path_input(const std::string& text) {
   configure_gdal();
   try {
-    const Waypoints path = parse_path_text(text, "fuzz-path");
+    static const TangentPlaneFrame frame;
+    const Waypoints path = parse_path_text(text, "fuzz-path", nullptr, &frame);
     require(path.size() >= 2, "a parsed path has at least 2 points");
+    for (const Vec3& p : path) require(p.allFinite(), "a parsed path's points are finite");
     require_endpoints(*paper(), path);
     require_check_node_budget(*paper(), path);
-    evaluate_and_report(paper(), path);
+    return evaluate_and_report(paper(), path);
   } catch (const InputError&) {
+    return false;
   }
 }
 

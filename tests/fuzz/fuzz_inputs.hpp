@@ -16,9 +16,10 @@ namespace sprout::fuzz {
 // more than 2^18 check nodes are parsed and checked but not evaluated (see fuzz_inputs.cpp).
 void scenario_input(const std::string& text);
 
-// The text of a path file, CSV or JSON (sprout eval paper --path FILE): parsed; when its ends are
-// the paper scenario's start and target, evaluated and reported.
-void path_input(const std::string& text);
+// The text of a path file (sprout eval --path FILE): CSV, path JSON, GPX or GeoJSON, the last two
+// through a stand-in geographic frame; parsed, every point finite; when its ends are the paper
+// scenario's start and target, evaluated and reported. True when it was evaluated.
+bool path_input(const std::string& text);
 
 // The bytes of a DEM file, through a GDAL in-memory file: read in file order (cell_size 1) and by
 // its georeference. Files declaring more than 4 Mi values or 1000 bands are skipped (see

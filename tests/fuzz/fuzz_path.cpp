@@ -6,6 +6,6 @@
 #include "fuzz_inputs.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  sprout::fuzz::path_input(std::string(reinterpret_cast<const char*>(data), size));
+  (void)sprout::fuzz::path_input(std::string(reinterpret_cast<const char*>(data), size));
   return 0;
 }
