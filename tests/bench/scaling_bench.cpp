@@ -6,6 +6,8 @@
 // Usage: sprout_bench_scaling [--threats N,...] [--km K,...] [--time-limit S] [--seed N]
 //        sprout_bench_scaling --threshold: the evaluation with the tree forced against the plain
 //        loop at a few small counts, 1 km map (where ThreatIndex::kMinIndexed comes from)
+//        sprout_bench_scaling --scenes DIR [--threats ...] [--km ...]: writes each row's scene to
+//        DIR/scaling_<km>km_<threats>.json and measures nothing (for a profiler's runs)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -38,6 +40,7 @@ struct Settings {
   double time_limit = 120;  // s per plan; a plan stopped by it is marked
   std::uint64_t seed = 1;
   bool threshold = false;
+  std::string scenes;  // --scenes DIR: write the scenes there and measure nothing
 };
 
 std::vector<double> numbers(const char* list) {
@@ -183,6 +186,8 @@ int main(int argc, char** argv) {
       run.time_limit = std::stod(argv[i + 1]);
     } else if (!std::strcmp(argv[i], "--seed")) {
       run.seed = std::stoull(argv[i + 1]);
+    } else if (!std::strcmp(argv[i], "--scenes")) {
+      run.scenes = argv[i + 1];
     } else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -190,6 +195,17 @@ int main(int argc, char** argv) {
   }
   if (run.threshold) {
     measure_threshold(run);
+    return 0;
+  }
+  if (!run.scenes.empty()) {
+    fs::create_directories(run.scenes);
+    for (const double km : run.km) {
+      for (const std::size_t count : run.threats) {
+        char name[64];
+        std::snprintf(name, sizeof name, "scaling_%gkm_%zu.json", km, count);
+        std::ofstream(fs::path(run.scenes) / name) << scene(km, count, run.seed).dump();
+      }
+    }
     return 0;
   }
   const fs::path dir =
