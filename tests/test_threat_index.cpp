@@ -10,6 +10,7 @@
 
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/growth.hpp"
+#include "plant_growth/threat_lookup.hpp"
 #include "rrt/rrt_tree.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/objective/feasibility_penalty.hpp"
@@ -242,6 +243,7 @@ TEST_CASE("threat index: the seeders' obstacle tests and avoidance cones are unc
     for (const bool sphere : {false, true}) {
       CAPTURE(sphere);
       const ObstacleModel a(*s, sphere), b(*plain, sphere);
+      const plant_growth::ThreatLookup lookup(a, 50, true);
       Rng rng(count + 5);
       for (const Waypoints& path : random_paths(*s, 6, rng)) {
         for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -252,11 +254,18 @@ TEST_CASE("threat index: the seeders' obstacle tests and avoidance cones are unc
           CHECK(a.occluded(path[i], s->target) == b.occluded(path[i], s->target));
           const auto ca = plant_growth::nearest_cone(a, path[i]);
           const auto cb = plant_growth::nearest_cone(b, path[i]);
+          // And from the growth's danger grid (plant_growth/threat_lookup.hpp).
+          const auto cc =
+              plant_growth::nearest_cone(a, path[i], lookup.danger->at(path[i].x(), path[i].y()));
           REQUIRE(ca.has_value() == cb.has_value());
+          REQUIRE(cc.has_value() == cb.has_value());
           if (ca) {
             CHECK(ca->zone == cb->zone);
             CHECK(ca->axis == cb->axis);
             CHECK(ca->half_angle == cb->half_angle);
+            CHECK(cc->zone == cb->zone);
+            CHECK(cc->axis == cb->axis);
+            CHECK(cc->half_angle == cb->half_angle);
           }
         }
       }
@@ -288,5 +297,41 @@ TEST_CASE("threat index: MSPGPP's growth and RRT's tree are the same, node for n
     CHECK(a.nodes == b.nodes);
     CHECK(a.parent == b.parent);
     CHECK(a.path == b.path);
+  }
+}
+
+TEST_CASE("threat index: along() visits every threat whose reach meets the segment, once") {
+  for (const std::size_t count : kCounts) {
+    CAPTURE(count);
+    const auto s = indexed_scene(count, 500 + count);
+    Rng rng(count + 17);
+    // Reaches of their own: a solid radius widened by a search range, as the growth's sight.
+    std::vector<double> reach;
+    for (const ThreatZone& zone : s->zones) reach.push_back(zone.obstacle_radius + 50);
+    for (const std::size_t min_indexed : {std::size_t{0}, ThreatIndex::kMinIndexed}) {
+      const ThreatIndex index(s->zones, reach, min_indexed);
+      for (int q = 0; q < 100; ++q) {
+        CAPTURE(q);
+        const Vec3 a(rng.uniform(-100, kSide + 100), rng.uniform(-100, kSide + 100), 200);
+        const Vec3 b = q % 4 == 0 ? a : Vec3(rng.uniform(0, kSide), rng.uniform(0, kSide), 90);
+        std::vector<std::size_t> seen;
+        index.along(a, b, [&](std::size_t o) {
+          seen.push_back(o);
+          return true;
+        });
+        std::vector<std::size_t> sorted = seen;
+        std::sort(sorted.begin(), sorted.end());
+        CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+        for (std::size_t o = 0; o < s->zones.size(); ++o) {
+          if (segment_distance(s->zones[o].center, a, b) <= reach[o]) {
+            CHECK(std::binary_search(sorted.begin(), sorted.end(), o));
+          }
+        }
+        // A visit that returns false ends the pass.
+        std::size_t visits = 0;
+        index.along(a, b, [&](std::size_t) { return ++visits < 3; });
+        CHECK(visits == std::min<std::size_t>(3, seen.size()));
+      }
+    }
   }
 }

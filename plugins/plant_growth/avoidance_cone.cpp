@@ -32,15 +32,13 @@ double side_of(const Vec3& axis, const Vec3& h, Rng& rng) {
   return rng.uniform() < 0.5 ? 1.0 : -1.0;
 }
 
-}  // namespace
-
-std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3& bud) {
+// Only a zone whose danger radius holds the bud counts; in threat order, as ties go to the first.
+template <class Zones>
+std::optional<AvoidanceCone> nearest_among(const ObstacleModel& model, const Vec3& bud,
+                                           const Zones& near) {
   const auto& zones = model.scenario().zones;
   std::optional<AvoidanceCone> best;
   double best_gap = std::numeric_limits<double>::infinity();
-  // Only a zone whose danger radius holds the bud counts; in threat order, as ties go to the first.
-  thread_local std::vector<std::size_t> near;
-  threats_near(model.scenario(), bud, bud, 0.0, near);
   for (const std::size_t o : near) {
     const ThreatZone& zone = zones[o];
     double l = 0;
@@ -55,6 +53,19 @@ std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3
     best = AvoidanceCone{o, axis.normalized(), std::asin(std::min(1.0, r / l)), horizontal};
   }
   return best;
+}
+
+}  // namespace
+
+std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3& bud) {
+  thread_local std::vector<std::size_t> near;
+  threats_near(model.scenario(), bud, bud, 0.0, near);
+  return nearest_among(model, bud, near);
+}
+
+std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3& bud,
+                                          std::span<const std::uint32_t> candidates) {
+  return nearest_among(model, bud, candidates);
 }
 
 double cone_angle(const AvoidanceCone& cone, const Vec3& direction) {

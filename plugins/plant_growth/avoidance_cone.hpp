@@ -4,8 +4,10 @@
 // half-angle alpha_0; a growth direction inside the cone is turned onto its critical direction
 // (E or F of Fig. 3) so the bud passes the threat instead of growing into it.
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <optional>
+#include <span>
 
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
@@ -29,6 +31,10 @@ struct AvoidanceCone {
 // from the bud is at most its L_safe (eq. 19: radii.danger), with sin(alpha_0) = R / l (eq. 20,
 // clamped to 1 inside R). nullopt when no threat is that close.
 std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3& bud);
+// The same, among `candidates` (ascending, holding every zone whose danger radius may hold the
+// bud: ThreatLookup's danger grid at the bud), which the answer does not depend on.
+std::optional<AvoidanceCone> nearest_cone(const ObstacleModel& model, const Vec3& bud,
+                                          std::span<const std::uint32_t> candidates);
 
 // The angle alpha between a direction and the cone's axis (eq. 21), radians, in [0, pi]. For a
 // horizontal cone, the angle of the direction's horizontal part (pi when it has none: a vertical

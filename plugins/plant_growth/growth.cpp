@@ -53,13 +53,15 @@ GrowthParams derived_and_checked(const GrowthParams& p, const Scenario& scenario
 class Run {
  public:
   Run(const Scenario& scenario, const GrowthParams& params, const ObstacleModel& model,
-      const CubeLattice& lattice, Rng& rng, const std::function<bool()>& stop)
+      const CubeLattice& lattice, const ThreatLookup& lookup, Rng& rng,
+      const std::function<bool()>& stop)
       : s_(scenario),
         p_(params),
         stop_(stop),
         rng_(rng),
         model_(model),
-        field_(model_, lattice, params.shadow_factor, params.danger_shadow) {}
+        lookup_(lookup),
+        field_(model_, lattice, lookup, params.shadow_factor, params.danger_shadow) {}
 
   GrowthOutcome run() {
     GrowthOutcome out;
@@ -124,7 +126,9 @@ class Run {
   std::optional<std::size_t> grow_bud(std::size_t index) {
     const Node bud = nodes_[index];   // a copy: add() may reallocate nodes_
     field_.illuminate(bud.position);  // step 2, eqs. 13-15
-    cone_ = p_.avoidance_cone ? nearest_cone(model_, bud.position) : std::nullopt;
+    cone_ = p_.avoidance_cone ? nearest_cone(model_, bud.position,
+                                             lookup_.danger->at(bud.position.x(), bud.position.y()))
+                              : std::nullopt;
 
     std::optional<Growth> grown;
     const Vec3 to_target = s_.target - bud.position;
@@ -196,6 +200,7 @@ class Run {
   const std::function<bool()>& stop_;
   Rng& rng_;
   const ObstacleModel& model_;
+  const ThreatLookup& lookup_;
   LightField field_;
   std::vector<Node> nodes_;
   std::vector<std::size_t> tips_;      // live bud tips (and some dead ones until the next ranking)
@@ -209,12 +214,13 @@ Grower::Grower(const Scenario& scenario, const GrowthParams& params)
     : scenario_(scenario),
       params_(derived_and_checked(params, scenario)),
       model_(scenario, params.threat_sphere),
-      lattice_(params_.search_radius, params_.bond) {}
+      lattice_(params_.search_radius, params_.bond),
+      lookup_(model_, params_.search_radius, params_.danger_shadow || params_.avoidance_cone) {}
 
 GrowthOutcome Grower::grow(Rng& rng, std::size_t max_cycles) const {
   GrowthParams params = params_;
   if (max_cycles > 0) params.max_cycles = std::min(params.max_cycles, max_cycles);
-  return Run(scenario_, params, model_, lattice_, rng, stop_).run();
+  return Run(scenario_, params, model_, lattice_, lookup_, rng, stop_).run();
 }
 
 GrowthOutcome Grower::grow_through(Rng& rng, const Vec3& patch, std::size_t max_cycles) const {
@@ -229,7 +235,7 @@ GrowthOutcome Grower::grow_through(Rng& rng, const Vec3& patch, std::size_t max_
     leg.start = from;
     leg.target = to;
     const ObstacleModel model(leg, params.threat_sphere);
-    const GrowthOutcome part = Run(leg, params, model, lattice_, rng, stop_).run();
+    const GrowthOutcome part = Run(leg, params, model, lattice_, lookup_, rng, stop_).run();
     out.cycles += part.cycles;
     out.nodes += part.nodes;
     out.light_evaluations += part.light_evaluations;

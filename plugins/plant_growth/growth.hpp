@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "plant_growth/cube_lattice.hpp"
+#include "plant_growth/threat_lookup.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
 #include "sprout/path/obstacle_model.hpp"
@@ -92,6 +93,7 @@ class Grower {
   GrowthParams params_;
   ObstacleModel model_;
   CubeLattice lattice_;
+  ThreatLookup lookup_;  // the threats near a bud, for every run and leg (they share the zones)
   std::function<bool()> stop_;
 };
 

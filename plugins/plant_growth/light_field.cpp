@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/scenario/threat_index.hpp"
@@ -14,22 +15,51 @@ namespace {
 // brightest cube while the sums of eq. 16 stay finite.
 constexpr double kMinSquaredDistance = 1e-12;
 
+// Whether the sphere `zone`, solid out to r, blocks the line of sight to the target t of every
+// cube centre within d of the bud b. The line from a cube x = b + o (|o| <= d) to t passes, at
+// the parameter s where the line b -> t comes nearest the centre, within (1 - s) |o| of that
+// point: so when that nearest distance plus (1 - s) d stays below r, with room for round-off, the
+// exact test (ObstacleModel::occludes) finds every cube shadowed, and need not be asked per cube.
+bool shadows_every_cube(const ThreatZone& zone, double r, const Vec3& b, const Vec3& t, double d) {
+  if (zone.shape != ThreatShape::sphere) return false;  // a cylinder's test clips the line by z
+  const Vec3 g = t - b, w = zone.center - b;
+  const double gg = g.squaredNorm();
+  const double s = gg > 0 ? std::clamp(w.dot(g) / gg, 0.0, 1.0) : 0.0;
+  const double reach = (w - s * g).norm() + (1 - s) * d;
+  const double room = 1e-6 + 1e-9 * (std::sqrt(gg) + d + r + w.norm());
+  return reach + room <= r;
+}
+
 }  // namespace
 
 LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
+                       bool danger_shadow)
+    : LightField(
+          model, lattice,
+          std::make_shared<const ThreatLookup>(model, lattice.search_radius(), danger_shadow),
+          shadow_factor, danger_shadow) {}
+
+LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
+                       const ThreatLookup& lookup, double shadow_factor, bool danger_shadow)
+    : LightField(model, lattice, std::shared_ptr<const ThreatLookup>(), shadow_factor,
+                 danger_shadow) {
+  lookup_ = &lookup;
+}
+
+LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
+                       std::shared_ptr<const ThreatLookup> own, double shadow_factor,
                        bool danger_shadow)
     : model_(&model),
       lattice_(&lattice),
       radius_(lattice.search_radius()),
       shadow_factor_(shadow_factor),
-      start_norm_((model.scenario().target - model.scenario().start).squaredNorm()) {
+      start_norm_((model.scenario().target - model.scenario().start).squaredNorm()),
+      own_lookup_(std::move(own)),
+      lookup_(own_lookup_.get()),
+      danger_shadow_(danger_shadow) {
   light_.assign(lattice.size(), 0.0);
   column_ground_.assign(lattice.columns(), 0.0);
   column_stamp_.assign(lattice.columns(), 0);
-  near_zones_.reserve(model.scenario().zones.size());
-  shadow_zones_.reserve(model.scenario().zones.size());
-  danger_zones_.reserve(model.scenario().zones.size());
-  danger_shadow_ = danger_shadow;
 }
 
 // Brighter first; among equal lights the lower index first, whatever order the cubes come in.
@@ -74,12 +104,17 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   }
   const bool relative = s.altitude.reference == AltitudeReference::terrain;
   if (!relative && (p.z() < s.altitude.min || p.z() > s.altitude.max)) return 0;
-  for (std::size_t o : near_zones_) {
+  // The zones that may hold p, from its cell (threat_lookup.hpp): a superset of the plain loop's.
+  for (const std::uint32_t o : lookup_->solid.at(p.x(), p.y())) {
     double l = 0;
     if (s.zones[o].distance(p, l) && l <= model_->radius(o)) return 0;
   }
   double light = bound;
-  for (std::size_t o : danger_zones_) {
+  // The first zone in threat order whose danger zone holds p decides the depth: the cell's list
+  // is in threat order and holds every such zone.
+  const auto danger_zones =
+      danger_shadow_ ? lookup_->danger->at(p.x(), p.y()) : std::span<const std::uint32_t>();
+  for (const std::uint32_t o : danger_zones) {
     double l = 0;
     const ThreatRadii& r = s.zones[o].radii;
     if (s.zones[o].distance(p, l) && l < r.danger) {
@@ -93,10 +128,14 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
     }
   }
   if (light < floor) return 0;
-  for (std::size_t o : shadow_zones_) {
-    if (model_->occludes(o, p, s.target)) {
-      light *= shadow_factor_;  // one shadow dims once, however many threats cast it
-      break;
+  if (all_shadowed_) {
+    light *= shadow_factor_;
+  } else {
+    for (std::size_t o : shadow_zones_) {
+      if (model_->occludes(o, p, s.target)) {
+        light *= shadow_factor_;  // one shadow dims once, however many threats cast it
+        break;
+      }
     }
   }
   if (light < floor) return 0;
@@ -124,22 +163,23 @@ void LightField::illuminate(const Vec3& bud) {
 
   // Every cube centre lies within radius_ of the bud, and the distance from a threat to the line
   // of sight x -> T moves by at most |x - b| when x moves: a zone farther than radius_ beyond its
-  // radius can neither contain nor shadow any cube, and is skipped for the whole field.
-  // One query serves the three lists: each asks for less than the box from the bud to the target
-  // widened by radius_ (threat_index.hpp), and keeps threat order.
-  near_zones_.clear();
+  // radius from the line b -> T shadows no cube (the sight index's boxes hold the rest). Which
+  // zone shadows does not matter, only whether one does: the list is in the tree's order, and
+  // one zone that shadows every cube ends it.
   shadow_zones_.clear();
-  danger_zones_.clear();
-  threats_near(s, bud, target, radius_, candidates_);
-  for (const std::size_t o : candidates_) {
+  all_shadowed_ = false;
+  lookup_->sight.along(bud, target, [&](std::size_t o) {
     const ThreatZone& zone = s.zones[o];
     const double r = model_->radius(o);
-    Vec3 w = zone.center - bud;
-    if (zone.shape == ThreatShape::cylinder) w.z() = 0;
-    if (w.norm() - radius_ <= r) near_zones_.push_back(o);
-    if (segment_distance_lower_bound(zone, bud, target) - radius_ <= r) shadow_zones_.push_back(o);
-    if (danger_shadow_ && w.norm() - radius_ < zone.radii.danger) danger_zones_.push_back(o);
-  }
+    if (segment_distance_lower_bound(zone, bud, target) - radius_ > r) return true;
+    if (shadows_every_cube(zone, r, bud, target, radius_)) {
+      all_shadowed_ = true;
+      shadow_zones_.clear();
+      return false;
+    }
+    shadow_zones_.push_back(o);
+    return true;
+  });
   const HeightField* ground = s.terrain.get();
   // Cubes at or above the terrain's block maximum + R_u cannot touch the ground.
   terrain_floor_ = ground ? ground->max_height_in(bud.x() - radius_, bud.x() + radius_,
@@ -222,7 +262,14 @@ std::size_t LightField::draw_among_brightest(std::size_t pool, Rng& rng) const {
 double LightField::bud_light(const Vec3& bud) const {
   const Vec3& target = model_->scenario().target;
   const double light = start_norm_ / std::max((target - bud).squaredNorm(), kMinSquaredDistance);
-  return model_->occluded(bud, target) ? light * shadow_factor_ : light;
+  // ObstacleModel::occluded, through the sight index: any zone that occludes b -> T comes within
+  // its solid radius of that line, well inside its box.
+  bool occluded = false;
+  lookup_->sight.along(bud, target, [&](std::size_t o) {
+    occluded = model_->occludes(o, bud, target);
+    return !occluded;
+  });
+  return occluded ? light * shadow_factor_ : light;
 }
 
 }  // namespace sprout::plant_growth

@@ -15,10 +15,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "plant_growth/cube_lattice.hpp"
+#include "plant_growth/threat_lookup.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/base/types.hpp"
 #include "sprout/path/obstacle_model.hpp"
@@ -35,8 +37,13 @@ class LightField {
   // danger_shadow: cubes inside a threat's danger zone (l < L, eq. 7) are dimmed as well, by
   // shadow_factor^depth with depth = (L - l) / (L - R_hard) (at most 1), so that growth prefers to
   // stay out of the zones that Z3 prices and still passes through them where it must.
+  // The threats are looked up in `lookup` (built for this model and the lattice's search radius,
+  // with its danger grid when danger_shadow), which must outlive the field; the first form builds
+  // its own.
   LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
              bool danger_shadow = false);
+  LightField(const ObstacleModel& model, const CubeLattice& lattice, const ThreatLookup& lookup,
+             double shadow_factor, bool danger_shadow = false);
 
   // Lights the cubes around `bud` (eqs. 14-15) as far as the brightest need: a cube's light is
   // at most its unshadowed light K_L |T - b|^2 / |T - x|^2, so a cube whose bound is below the
@@ -72,6 +79,8 @@ class LightField {
   std::size_t evaluations() const { return evaluations_; }
 
  private:
+  LightField(const ObstacleModel& model, const CubeLattice& lattice,
+             std::shared_ptr<const ThreatLookup> own, double shadow_factor, bool danger_shadow);
   double cube_light(std::size_t cube, double bound, double floor);
   double ground_under(std::size_t cube, const Vec3& centre);
   double bound(std::size_t cube) const;
@@ -98,9 +107,13 @@ class LightField {
   std::array<double, kBrightest> brightest_light_{};
   std::size_t brightest_count_ = 0;
   std::size_t evaluations_ = 0;
-  // Zones that may contain or shadow some cube of the current bud (a bounding test per bud).
-  std::vector<std::size_t> near_zones_, shadow_zones_, danger_zones_;
-  std::vector<std::size_t> candidates_;  // the index's answer for this bud
+  std::shared_ptr<const ThreatLookup> own_lookup_;  // the first constructor's
+  const ThreatLookup* lookup_;
+  // Zones that may shadow some cube of the current bud (a bounding test per bud), in any order:
+  // one shadow dims once, whichever casts it. Empty when one zone shadows every cube
+  // (all_shadowed_).
+  std::vector<std::size_t> shadow_zones_;
+  bool all_shadowed_ = false;
   bool danger_shadow_ = false;
 };
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point.hpp>
+#include <boost/geometry/geometries/segment.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <boost/geometry/strategies/strategies.hpp>  // the segment-box test of along()
 #include <cmath>
 #include <iterator>
 #include <numeric>
@@ -17,6 +19,7 @@ namespace bgi = boost::geometry::index;
 using IndexPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using IndexBox = bg::model::box<IndexPoint>;
 using IndexEntry = std::pair<IndexBox, std::size_t>;
+using IndexSegment = bg::model::segment<IndexPoint>;
 
 // A threat's box is padded by this share of its extent (and a micrometre), so that round-off in
 // a caller's distance can never reach a threat the box test left out.
@@ -50,11 +53,25 @@ double ThreatIndex::extent(const ThreatZone& zone) {
 ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed)
     : size_(zones.size()) {
   if (zones.size() < min_indexed) return;
+  std::vector<double> reach;
+  reach.reserve(zones.size());
+  for (const ThreatZone& zone : zones) reach.push_back(extent(zone));
+  build(zones, reach);
+}
+
+ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, const std::vector<double>& reach,
+                         std::size_t min_indexed)
+    : size_(zones.size()) {
+  if (zones.size() < min_indexed) return;
+  build(zones, reach);
+}
+
+void ThreatIndex::build(const std::vector<ThreatZone>& zones, const std::vector<double>& reach) {
   std::vector<IndexEntry> entries;
   entries.reserve(zones.size());
   for (std::size_t o = 0; o < zones.size(); ++o) {
     const ThreatZone& zone = zones[o];
-    const double e = extent(zone) * (1 + kRelativePad) + kAbsolutePad;
+    const double e = reach[o] * (1 + kRelativePad) + kAbsolutePad;
     const double x = zone.center.x(), y = zone.center.y();
     entries.emplace_back(IndexBox({x - e, y - e}, {x + e, y + e}), o);
     widest_ = std::max(widest_, e);
@@ -95,6 +112,21 @@ void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin, std::vector<
   // The tree's order is its own; callers sum in threat order, as the plain loop does.
   std::sort(out.begin(), out.end());
   if (pieces > 1) out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void ThreatIndex::along(const Vec3& a, const Vec3& b,
+                        const std::function<bool(std::size_t)>& visit) const {
+  const bool finite = a.head<2>().allFinite() && b.head<2>().allFinite();
+  if (!tree_ || !finite) {
+    for (std::size_t o = 0; o < size_; ++o) {
+      if (!visit(o)) return;
+    }
+    return;
+  }
+  const IndexSegment segment({a.x(), a.y()}, {b.x(), b.y()});
+  for (auto it = tree_->tree.qbegin(bgi::intersects(segment)); it != tree_->tree.qend(); ++it) {
+    if (!visit(it->second)) return;
+  }
 }
 
 void threats_near(const Scenario& s, const Vec3& a, const Vec3& b, double margin,

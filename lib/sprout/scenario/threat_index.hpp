@@ -4,6 +4,7 @@
 // query returns a superset of the threats that can matter, in ascending index order, and callers
 // keep their exact test and their order of summation: the answers are those of the plain loop.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,11 @@ class ThreatIndex {
   static constexpr std::size_t kMinIndexed = 8;
 
   explicit ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed = kMinIndexed);
+  // An index whose box for zone o reaches reach[o] (one per zone) from its centre instead of
+  // extent(zone): for a caller whose exact test asks about a radius of its own (a solid radius
+  // widened by a search range, say), so that the boxes are no wider than that test needs.
+  ThreatIndex(const std::vector<ThreatZone>& zones, const std::vector<double>& reach,
+              std::size_t min_indexed = kMinIndexed);
   ~ThreatIndex();
   ThreatIndex(const ThreatIndex&) = delete;
   ThreatIndex& operator=(const ThreatIndex&) = delete;
@@ -41,11 +47,19 @@ class ThreatIndex {
   void near(const Vec3& a, const Vec3& b, double margin, std::vector<std::size_t>& out,
             bool ordered = true) const;
 
+  // Calls visit(o) for each threat whose box meets the segment from a to b horizontally (a = b: a
+  // point), in the tree's order, each once, until visit returns false. A threat left out is
+  // farther than its reach (extent(zone), or the reach given) horizontally from every point of the
+  // segment. One pass of the tree along the segment, however long: no pieces, no sort. Below
+  // min_indexed, or for a non-finite end, every threat is visited, in threat order.
+  void along(const Vec3& a, const Vec3& b, const std::function<bool(std::size_t)>& visit) const;
+
   // The largest radius any test asks of the zone: danger L, hard R_hard or obstacle R_o.
   static double extent(const ThreatZone& zone);
 
  private:
   struct Tree;
+  void build(const std::vector<ThreatZone>& zones, const std::vector<double>& reach);
   std::unique_ptr<const Tree> tree_;
   std::size_t size_;
   double widest_ = 0;  // the largest padded extent

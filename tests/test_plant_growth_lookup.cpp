@@ -1,0 +1,176 @@
+// The plant-growth planner's threat lookups (plugins/plant_growth/threat_lookup.hpp) change no
+// answer: on random scenes a grid cell holds every zone that can reach its points, in threat
+// order, and every cube of the light field is lit exactly as the plain loop over every threat
+// lights it (the lookups' lists, the shortcut of a zone that shadows every cube).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numeric>
+#include <vector>
+
+#include "plant_growth/cube_lattice.hpp"
+#include "plant_growth/light_field.hpp"
+#include "plant_growth/zone_grid.hpp"
+#include "sprout/base/rng.hpp"
+#include "sprout/path/obstacle_model.hpp"
+#include "sprout/scenario/scenario.hpp"
+
+using namespace sprout;
+
+namespace {
+
+constexpr double kLookupSide = 2000;  // m, the scenes' square box (0..400 m high)
+
+// `count` random threats over the box (a third of them cylinders, some with radii of their own),
+// without a terrain; the scenario's own index is whatever build_derived makes.
+std::shared_ptr<Scenario> lookup_scene(std::size_t count, std::uint64_t seed) {
+  Rng rng(seed);
+  auto s = std::make_shared<Scenario>();
+  s->name = "random";
+  s->bounds.min = Vec3(0, 0, 0);
+  s->bounds.max = Vec3(kLookupSide, kLookupSide, 400);
+  s->start = Vec3(10, 10, 200);
+  s->target = Vec3(kLookupSide - 10, kLookupSide - 10, 200);
+  s->altitude.min = 0;
+  s->altitude.max = 400;
+  for (std::size_t i = 0; i < count; ++i) {
+    Threat t;
+    t.center = Vec3(rng.uniform(0, kLookupSide), rng.uniform(0, kLookupSide), rng.uniform(50, 350));
+    t.radius = rng.uniform(3, 60);
+    if (rng.uniform() < 1.0 / 3) {
+      t.shape = ThreatShape::cylinder;
+      if (rng.uniform() < 0.5) {
+        t.z_min = rng.uniform(0, 200);
+        t.z_max = t.z_min + rng.uniform(20, 200);
+      }
+    }
+    const double pick = rng.uniform();
+    if (pick < 0.1) t.hard_radius = t.radius * rng.uniform(1.0, 3.0);
+    if (pick > 0.9) t.danger_radius = t.radius * rng.uniform(0.5, 4.0);
+    s->threats.push_back(t);
+  }
+  build_derived(*s);
+  return s;
+}
+
+const std::size_t kLookupCounts[] = {0, 1, 50, 2000};
+
+}  // namespace
+
+TEST_CASE("plant growth: a grid cell's zones hold every zone within reach, in threat order") {
+  for (const std::size_t count : kLookupCounts) {
+    CAPTURE(count);
+    const auto s = lookup_scene(count, 600 + count);
+    std::vector<double> reach;
+    for (const ThreatZone& zone : s->zones) reach.push_back(zone.radii.danger);
+    for (const double cell : {7.0, 25.0, 400.0}) {
+      CAPTURE(cell);
+      const plant_growth::ZoneGrid grid(*s, reach, cell);
+      Rng rng(count + 23);
+      for (int q = 0; q < 300; ++q) {
+        // Inside the box, on its edges, and beyond it.
+        Vec3 p(rng.uniform(-300, kLookupSide + 300), rng.uniform(-300, kLookupSide + 300), 100);
+        if (q % 10 == 0) p.x() = kLookupSide;
+        if (q % 10 == 1) p.y() = 0;
+        CAPTURE(p.transpose());
+        const auto zones = grid.at(p.x(), p.y());
+        CHECK(std::is_sorted(zones.begin(), zones.end()));
+        CHECK(std::adjacent_find(zones.begin(), zones.end()) == zones.end());
+        for (std::size_t o = 0; o < s->zones.size(); ++o) {
+          if ((s->zones[o].center - p).head<2>().norm() <= reach[o]) {
+            CHECK(std::binary_search(zones.begin(), zones.end(), static_cast<std::uint32_t>(o)));
+          }
+        }
+      }
+      CHECK(grid.at(NAN, 0).size() == s->zones.size());  // not a point: every zone
+    }
+  }
+}
+
+namespace {
+
+// A cube's light by the plain loop over every threat, as light_field.hpp states it (eqs. 14-15,
+// the danger shadow graded by depth, one shadow dimming once); the scenes have no terrain.
+double lookup_plain_light(const ObstacleModel& model, const Vec3& bud, const Vec3& p, double factor,
+                          bool danger) {
+  const Scenario& s = model.scenario();
+  for (int k = 0; k < 3; ++k) {
+    if (p[k] < s.bounds.min[k] || p[k] > s.bounds.max[k]) return 0;
+  }
+  if (p.z() < s.altitude.min || p.z() > s.altitude.max) return 0;
+  for (std::size_t o = 0; o < s.zones.size(); ++o) {
+    double l = 0;
+    if (s.zones[o].distance(p, l) && l <= model.radius(o)) return 0;
+  }
+  double light = (s.target - bud).squaredNorm() / std::max((s.target - p).squaredNorm(), 1e-12);
+  for (std::size_t o = 0; danger && o < s.zones.size(); ++o) {
+    double l = 0;
+    const ThreatRadii& r = s.zones[o].radii;
+    if (s.zones[o].distance(p, l) && l < r.danger) {
+      const double depth =
+          r.danger > r.hard ? std::min(1.0, (r.danger - l) / (r.danger - r.hard)) : 1.0;
+      light *= std::pow(factor, depth);
+      break;
+    }
+  }
+  for (std::size_t o = 0; o < s.zones.size(); ++o) {
+    if (model.occludes(o, p, s.target)) {
+      light *= factor;
+      break;
+    }
+  }
+  return light;
+}
+
+}  // namespace
+
+TEST_CASE("plant growth: every cube's light is the plain loop's, whatever the lookups skip") {
+  for (const std::size_t count :
+       {std::size_t{0}, std::size_t{1}, std::size_t{50}, std::size_t{2000}, std::size_t{6000}}) {
+    CAPTURE(count);
+    const auto s = lookup_scene(count, 700 + count);
+    const plant_growth::CubeLattice lattice(50, 10);
+    for (const bool sphere : {false, true}) {
+      for (const bool danger : {false, true}) {
+        CAPTURE(sphere);
+        CAPTURE(danger);
+        const ObstacleModel model(*s, sphere);
+        plant_growth::LightField field(model, lattice, 0.5, danger);
+        Rng rng(count + 29);
+        for (int q = 0; q < 6; ++q) {
+          // Buds anywhere, and next to threats (where cubes fall inside them).
+          Vec3 bud(rng.uniform(0, kLookupSide), rng.uniform(0, kLookupSide), rng.uniform(60, 340));
+          if (q % 2 == 1 && !s->zones.empty()) {
+            const ThreatZone& z = s->zones[rng.index(s->zones.size())];
+            bud = z.center + Vec3(rng.normal(), rng.normal(), rng.normal()).normalized() *
+                                 (z.obstacle_radius + 15);
+          }
+          CAPTURE(q);
+          field.illuminate(bud);
+          std::vector<std::size_t> lazy;
+          for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
+          field.complete();
+          std::vector<double> plain(field.size());
+          for (std::size_t c = 0; c < field.size(); ++c) {
+            plain[c] = lookup_plain_light(model, bud, field.centre(c), 0.5, danger);
+            CHECK(field.light(c) == plain[c]);
+          }
+          // The brightest of the lazy pass: the plain field's, brightest first, ties by index.
+          std::vector<std::size_t> order(field.size());
+          std::iota(order.begin(), order.end(), std::size_t{0});
+          std::stable_sort(order.begin(), order.end(),
+                           [&](std::size_t a, std::size_t b) { return plain[a] > plain[b]; });
+          std::erase_if(order, [&](std::size_t c) { return !(plain[c] > 0); });
+          order.resize(std::min(order.size(), plant_growth::LightField::kBrightest));
+          CHECK(lazy == order);
+          const double norm = (s->target - s->start).squaredNorm() /
+                              std::max((s->target - bud).squaredNorm(), 1e-12);
+          CHECK(field.bud_light(bud) == (model.occluded(bud, s->target) ? norm * 0.5 : norm));
+        }
+      }
+    }
+  }
+}
