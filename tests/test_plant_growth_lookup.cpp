@@ -60,7 +60,7 @@ const std::size_t kLookupCounts[] = {0, 1, 50, 2000};
 
 }  // namespace
 
-TEST_CASE("plant growth: a grid cell's zones hold every zone within reach, in threat order") {
+TEST_CASE("plant growth: a grid cell's zones hold every zone that reaches its points, in order") {
   for (const std::size_t count : kLookupCounts) {
     CAPTURE(count);
     const auto s = lookup_scene(count, 600 + count);
@@ -72,20 +72,23 @@ TEST_CASE("plant growth: a grid cell's zones hold every zone within reach, in th
       Rng rng(count + 23);
       for (int q = 0; q < 300; ++q) {
         // Inside the box, on its edges, and beyond it.
-        Vec3 p(rng.uniform(-300, kLookupSide + 300), rng.uniform(-300, kLookupSide + 300), 100);
+        Vec3 p(rng.uniform(-300, kLookupSide + 300), rng.uniform(-300, kLookupSide + 300),
+               rng.uniform(-100, 500));
         if (q % 10 == 0) p.x() = kLookupSide;
         if (q % 10 == 1) p.y() = 0;
+        if (q % 10 == 2) p.z() = 400;
         CAPTURE(p.transpose());
-        const auto zones = grid.at(p.x(), p.y());
+        const auto zones = grid.at(p);
         CHECK(std::is_sorted(zones.begin(), zones.end()));
         CHECK(std::adjacent_find(zones.begin(), zones.end()) == zones.end());
         for (std::size_t o = 0; o < s->zones.size(); ++o) {
-          if ((s->zones[o].center - p).head<2>().norm() <= reach[o]) {
+          double l = 0;  // the zone's own distance: 3-D for a sphere, none beyond a cylinder's z
+          if (s->zones[o].distance(p, l) && l <= reach[o]) {
             CHECK(std::binary_search(zones.begin(), zones.end(), static_cast<std::uint32_t>(o)));
           }
         }
       }
-      CHECK(grid.at(NAN, 0).size() == s->zones.size());  // not a point: every zone
+      CHECK(grid.at(Vec3(NAN, 0, 0)).size() == s->zones.size());  // not a point: every zone
     }
   }
 }
@@ -172,5 +175,35 @@ TEST_CASE("plant growth: every cube's light is the plain loop's, whatever the lo
         }
       }
     }
+  }
+}
+
+TEST_CASE("plant growth: a sphere that shadows nearly every cube leaves the others lit") {
+  // A sphere on the line from the bud to the target, a tenth of the way: the line of sight of a
+  // cube d = 50 m from the bud passes it within 0.9 d = 45 m of its centre. Of radius 46 it
+  // shadows every cube; of radius 44 not those on the far side, which must stay lit.
+  for (const double radius : {44.0, 46.0}) {
+    CAPTURE(radius);
+    auto s = lookup_scene(0, 1);
+    Threat t;
+    t.center = Vec3(600, 500, 200);
+    t.radius = radius;
+    s->threats = {t};
+    s->target = Vec3(1500, 500, 200);
+    build_derived(*s);
+    const ObstacleModel model(*s, false);
+    const plant_growth::CubeLattice lattice(50, 10);
+    plant_growth::LightField field(model, lattice, 0.5);
+    const Vec3 bud(500, 500, 200);
+    field.illuminate(bud);
+    field.complete();
+    std::size_t shadowed = 0;
+    for (std::size_t c = 0; c < field.size(); ++c) {
+      const double plain = lookup_plain_light(model, bud, field.centre(c), 0.5, false);
+      CHECK(field.light(c) == plain);
+      shadowed += model.occludes(0, field.centre(c), s->target) ? 1 : 0;
+    }
+    if (radius > 45) CHECK(shadowed == field.size());
+    if (radius < 45) CHECK(shadowed < field.size());
   }
 }

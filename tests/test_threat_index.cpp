@@ -243,7 +243,7 @@ TEST_CASE("threat index: the seeders' obstacle tests and avoidance cones are unc
     for (const bool sphere : {false, true}) {
       CAPTURE(sphere);
       const ObstacleModel a(*s, sphere), b(*plain, sphere);
-      const plant_growth::ThreatLookup lookup(a, 50, true);
+      const plant_growth::ThreatLookup lookup(a, 50, 10, true);
       Rng rng(count + 5);
       for (const Waypoints& path : random_paths(*s, 6, rng)) {
         for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -255,8 +255,7 @@ TEST_CASE("threat index: the seeders' obstacle tests and avoidance cones are unc
           const auto ca = plant_growth::nearest_cone(a, path[i]);
           const auto cb = plant_growth::nearest_cone(b, path[i]);
           // And from the growth's danger grid (plant_growth/threat_lookup.hpp).
-          const auto cc =
-              plant_growth::nearest_cone(a, path[i], lookup.danger->at(path[i].x(), path[i].y()));
+          const auto cc = plant_growth::nearest_cone(a, path[i], lookup.danger->at(path[i]));
           REQUIRE(ca.has_value() == cb.has_value());
           REQUIRE(cc.has_value() == cb.has_value());
           if (ca) {

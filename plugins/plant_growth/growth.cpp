@@ -126,8 +126,7 @@ class Run {
   std::optional<std::size_t> grow_bud(std::size_t index) {
     const Node bud = nodes_[index];   // a copy: add() may reallocate nodes_
     field_.illuminate(bud.position);  // step 2, eqs. 13-15
-    cone_ = p_.avoidance_cone ? nearest_cone(model_, bud.position,
-                                             lookup_.danger->at(bud.position.x(), bud.position.y()))
+    cone_ = p_.avoidance_cone ? nearest_cone(model_, bud.position, lookup_.danger->at(bud.position))
                               : std::nullopt;
 
     std::optional<Growth> grown;
@@ -215,7 +214,8 @@ Grower::Grower(const Scenario& scenario, const GrowthParams& params)
       params_(derived_and_checked(params, scenario)),
       model_(scenario, params.threat_sphere),
       lattice_(params_.search_radius, params_.bond),
-      lookup_(model_, params_.search_radius, params_.danger_shadow || params_.avoidance_cone) {}
+      lookup_(model_, params_.search_radius, params_.bond,
+              params_.danger_shadow || params_.avoidance_cone) {}
 
 GrowthOutcome Grower::grow(Rng& rng, std::size_t max_cycles) const {
   GrowthParams params = params_;

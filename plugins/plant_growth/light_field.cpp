@@ -14,6 +14,9 @@ namespace {
 // A cube centre on the target would see infinite light; any positive floor keeps it the
 // brightest cube while the sums of eq. 16 stay finite.
 constexpr double kMinSquaredDistance = 1e-12;
+// The cell of a lookup the field builds itself: a fifth of the search radius, as the paper's bond
+// (10 m) is of its d (50 m).
+constexpr double kCubesAcross = 5;
 
 // Whether the sphere `zone`, solid out to r, blocks the line of sight to the target t of every
 // cube centre within d of the bud b. The line from a cube x = b + o (|o| <= d) to t passes, at
@@ -34,10 +37,11 @@ bool shadows_every_cube(const ThreatZone& zone, double r, const Vec3& b, const V
 
 LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice, double shadow_factor,
                        bool danger_shadow)
-    : LightField(
-          model, lattice,
-          std::make_shared<const ThreatLookup>(model, lattice.search_radius(), danger_shadow),
-          shadow_factor, danger_shadow) {}
+    : LightField(model, lattice,
+                 std::make_shared<const ThreatLookup>(model, lattice.search_radius(),
+                                                      lattice.search_radius() / kCubesAcross,
+                                                      danger_shadow),
+                 shadow_factor, danger_shadow) {}
 
 LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
                        const ThreatLookup& lookup, double shadow_factor, bool danger_shadow)
@@ -105,7 +109,9 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   const bool relative = s.altitude.reference == AltitudeReference::terrain;
   if (!relative && (p.z() < s.altitude.min || p.z() > s.altitude.max)) return 0;
   // The zones that may hold p, from its cell (threat_lookup.hpp): a superset of the plain loop's.
-  for (const std::uint32_t o : lookup_->solid.at(p.x(), p.y())) {
+  const auto& reach = lookup_->reach;
+  for (const std::uint32_t o : lookup_->solid.at(p)) {
+    if (reach[o].beyond(p, reach[o].solid2)) continue;
     double l = 0;
     if (s.zones[o].distance(p, l) && l <= model_->radius(o)) return 0;
   }
@@ -113,8 +119,9 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   // The first zone in threat order whose danger zone holds p decides the depth: the cell's list
   // is in threat order and holds every such zone.
   const auto danger_zones =
-      danger_shadow_ ? lookup_->danger->at(p.x(), p.y()) : std::span<const std::uint32_t>();
+      danger_shadow_ ? lookup_->danger->at(p) : std::span<const std::uint32_t>();
   for (const std::uint32_t o : danger_zones) {
+    if (reach[o].beyond(p, reach[o].danger2)) continue;
     double l = 0;
     const ThreatRadii& r = s.zones[o].radii;
     if (s.zones[o].distance(p, l) && l < r.danger) {
@@ -167,19 +174,25 @@ void LightField::illuminate(const Vec3& bud) {
   // zone shadows does not matter, only whether one does: the list is in the tree's order, and
   // one zone that shadows every cube ends it.
   shadow_zones_.clear();
-  all_shadowed_ = false;
-  lookup_->sight.along(bud, target, [&](std::size_t o) {
-    const ThreatZone& zone = s.zones[o];
-    const double r = model_->radius(o);
-    if (segment_distance_lower_bound(zone, bud, target) - radius_ > r) return true;
-    if (shadows_every_cube(zone, r, bud, target, radius_)) {
-      all_shadowed_ = true;
-      shadow_zones_.clear();
-      return false;
-    }
-    shadow_zones_.push_back(o);
-    return true;
-  });
+  // The zone that shadowed every cube of the last bud most often shadows this one's too (buds
+  // grow a step apart, toward the same target): asked first, it spares the query.
+  all_shadowed_ = last_shadower_ < s.zones.size() &&
+                  shadows_every_cube(s.zones[last_shadower_], model_->radius(last_shadower_), bud,
+                                     target, radius_);
+  if (!all_shadowed_)
+    lookup_->sight.along(bud, target, [&](std::size_t o) {
+      const ThreatZone& zone = s.zones[o];
+      const double r = model_->radius(o);
+      if (segment_distance_lower_bound(zone, bud, target) - radius_ > r) return true;
+      if (shadows_every_cube(zone, r, bud, target, radius_)) {
+        all_shadowed_ = true;
+        last_shadower_ = o;
+        shadow_zones_.clear();
+        return false;
+      }
+      shadow_zones_.push_back(o);
+      return true;
+    });
   const HeightField* ground = s.terrain.get();
   // Cubes at or above the terrain's block maximum + R_u cannot touch the ground.
   terrain_floor_ = ground ? ground->max_height_in(bud.x() - radius_, bud.x() + radius_,
@@ -199,19 +212,27 @@ void LightField::illuminate(const Vec3& bud) {
       reach > 0 ? radius_ * (g / reach - lattice_->direction(d)).norm() : 2 * radius_;
   const auto& order = lattice_->order(d);
   const auto& along = lattice_->along(d);
+  // When one zone shadows every cube, every light is its bound times the shadow factor at most
+  // (the danger shadow only dims further): the bounds shrink by that factor, and in a dense scene,
+  // where the bright cubes are shadowed, the search ends as early as in an open one. Exactly:
+  // rounding keeps the order of products, so a light never exceeds its rounded dimmed bound.
+  const double dimmed =
+      all_shadowed_ && shadow_factor_ >= 0 && shadow_factor_ <= 1 ? shadow_factor_ : 1.0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::uint32_t c = order[i];
     if (brightest_count_ == kBrightest) {
       const double nearest = reach - along[i] - slack;
       const double dimmest = brightest_light_[kBrightest - 1];
-      if (nearest > 0 && reach2_ / (nearest * nearest) < dimmest * (1 - 1e-12)) break;
+      if (nearest > 0 && reach2_ / (nearest * nearest) * dimmed < dimmest * (1 - 1e-12)) break;
     }
     const Vec3 centre = bud + lattice_->offset(c);
     const double most = reach2_ / std::max((target - centre).squaredNorm(),
                                            kMinSquaredDistance);  // bound(c), inlined (hot)
     // Dimmer than the kBrightest-th lit cube whatever its shadows: it cannot be among them (a
     // tie could still displace by index, so it is lit).
-    if (brightest_count_ == kBrightest && most < brightest_light_[kBrightest - 1]) continue;
+    if (brightest_count_ == kBrightest && most * dimmed < brightest_light_[kBrightest - 1]) {
+      continue;
+    }
     ++evaluations_;
     const double light =
         cube_light(c, most, brightest_count_ == kBrightest ? brightest_light_[kBrightest - 1] : 0);
@@ -264,11 +285,13 @@ double LightField::bud_light(const Vec3& bud) const {
   const double light = start_norm_ / std::max((target - bud).squaredNorm(), kMinSquaredDistance);
   // ObstacleModel::occluded, through the sight index: any zone that occludes b -> T comes within
   // its solid radius of that line, well inside its box.
-  bool occluded = false;
-  lookup_->sight.along(bud, target, [&](std::size_t o) {
-    occluded = model_->occludes(o, bud, target);
-    return !occluded;
-  });
+  bool occluded = last_shadower_ < model_->scenario().zones.size() &&
+                  model_->occludes(last_shadower_, bud, target);
+  if (!occluded)
+    lookup_->sight.along(bud, target, [&](std::size_t o) {
+      occluded = model_->occludes(o, bud, target);
+      return !occluded;
+    });
   return occluded ? light * shadow_factor_ : light;
 }
 

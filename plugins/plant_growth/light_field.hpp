@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -114,6 +115,7 @@ class LightField {
   // (all_shadowed_).
   std::vector<std::size_t> shadow_zones_;
   bool all_shadowed_ = false;
+  std::size_t last_shadower_ = std::numeric_limits<std::size_t>::max();  // none yet
   bool danger_shadow_ = false;
 };
 

@@ -5,9 +5,9 @@
 namespace sprout::plant_growth {
 namespace {
 
-// A cell half the search radius across: a bud's cubes span four cells a side, and a cell's list
-// is not much longer than the zones that can hold its points.
-constexpr double kCellsPerRadius = 2;
+// A radius squared is widened by this share: far more than the round-off of a squared distance
+// and of the exact test's square root, so that a point beyond the square is beyond the radius.
+constexpr double kSquarePad = 1e-8;
 
 std::vector<double> solid_radii(const ObstacleModel& model) {
   std::vector<double> r(model.scenario().zones.size());
@@ -29,12 +29,19 @@ std::vector<double> widened(std::vector<double> r, double by) {
 
 }  // namespace
 
-ThreatLookup::ThreatLookup(const ObstacleModel& model, double search_radius, bool danger)
-    : solid(model.scenario(), solid_radii(model), search_radius / kCellsPerRadius),
+ThreatLookup::ThreatLookup(const ObstacleModel& model, double search_radius, double cell,
+                           bool danger)
+    : solid(model.scenario(), solid_radii(model), cell),
       sight(model.scenario().zones, widened(solid_radii(model), search_radius)) {
   if (danger) {
-    this->danger.emplace(model.scenario(), danger_radii(model.scenario()),
-                         search_radius / kCellsPerRadius);
+    this->danger.emplace(model.scenario(), danger_radii(model.scenario()), cell);
+  }
+  const auto& zones = model.scenario().zones;
+  reach.reserve(zones.size());
+  for (std::size_t o = 0; o < zones.size(); ++o) {
+    const double r = model.radius(o), l = zones[o].radii.danger;
+    reach.push_back({zones[o].center, r * r * (1 + kSquarePad), l * l * (1 + kSquarePad),
+                     zones[o].shape == ThreatShape::cylinder});
   }
 }
 
