@@ -48,6 +48,7 @@ LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
     : LightField(model, lattice, std::shared_ptr<const ThreatLookup>(), shadow_factor,
                  danger_shadow) {
   lookup_ = &lookup;
+  per_bud_ = !lookup_->solid.gridded();
 }
 
 LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
@@ -61,6 +62,7 @@ LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
       own_lookup_(std::move(own)),
       lookup_(own_lookup_.get()),
       danger_shadow_(danger_shadow) {
+  per_bud_ = !lookup_ || !lookup_->solid.gridded();
   light_.assign(lattice.size(), 0.0);
   column_ground_.assign(lattice.columns(), 0.0);
   column_stamp_.assign(lattice.columns(), 0);
@@ -110,7 +112,9 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   if (!relative && (p.z() < s.altitude.min || p.z() > s.altitude.max)) return 0;
   // The zones that may hold p, from its cell (threat_lookup.hpp): a superset of the plain loop's.
   const auto& reach = lookup_->reach;
-  for (const std::uint32_t o : lookup_->solid.at(p)) {
+  const auto solid_zones =
+      per_bud_ ? std::span<const std::uint32_t>(near_zones_) : lookup_->solid.at(p);
+  for (const std::uint32_t o : solid_zones) {
     if (reach[o].beyond(p, reach[o].solid2)) continue;
     double l = 0;
     if (s.zones[o].distance(p, l) && l <= model_->radius(o)) return 0;
@@ -118,8 +122,9 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   double light = bound;
   // The first zone in threat order whose danger zone holds p decides the depth: the cell's list
   // is in threat order and holds every such zone.
-  const auto danger_zones =
-      danger_shadow_ ? lookup_->danger->at(p) : std::span<const std::uint32_t>();
+  const auto danger_zones = !danger_shadow_ ? std::span<const std::uint32_t>()
+                            : per_bud_      ? std::span<const std::uint32_t>(danger_zones_)
+                                            : lookup_->danger->at(p);
   for (const std::uint32_t o : danger_zones) {
     if (reach[o].beyond(p, reach[o].danger2)) continue;
     double l = 0;
@@ -173,6 +178,18 @@ void LightField::illuminate(const Vec3& bud) {
   // radius from the line b -> T shadows no cube (the sight index's boxes hold the rest). Which
   // zone shadows does not matter, only whether one does: the list is in the tree's order, and
   // one zone that shadows every cube ends it.
+  if (per_bud_) {
+    // A few threats: those that can hold some cube of this bud, by one test each per bud.
+    near_zones_.clear();
+    danger_zones_.clear();
+    for (std::uint32_t o = 0; o < s.zones.size(); ++o) {
+      const ThreatZone& zone = s.zones[o];
+      Vec3 w = zone.center - bud;
+      if (zone.shape == ThreatShape::cylinder) w.z() = 0;
+      if (w.norm() - radius_ <= model_->radius(o)) near_zones_.push_back(o);
+      if (danger_shadow_ && w.norm() - radius_ < zone.radii.danger) danger_zones_.push_back(o);
+    }
+  }
   shadow_zones_.clear();
   // The zone that shadowed every cube of the last bud most often shadows this one's too (buds
   // grow a step apart, toward the same target): asked first, it spares the query.

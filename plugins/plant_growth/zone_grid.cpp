@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "sprout/scenario/threat_index.hpp"
+
 namespace sprout::plant_growth {
 namespace {
 
@@ -36,7 +38,7 @@ ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double c
   std::iota(every_.begin(), every_.end(), std::uint32_t{0});
   origin_ = s.bounds.min;
   const Vec3 size = (s.bounds.max - s.bounds.min).cwiseMax(0.0);
-  if (!size.allFinite() || !(cell > 0)) return;  // every_ answers
+  if (n < ThreatIndex::kMinIndexed || !size.allFinite() || !(cell > 0)) return;  // every_ answers
   cell_ = std::max(cell, std::cbrt(size.prod() / static_cast<double>(kMaxCells)));
   // The cells a zone covers, clamped to the grid: lo[a] .. hi[a] along axis a.
   struct Span {
@@ -47,6 +49,7 @@ ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double c
   };
   std::vector<Span> spans(n);
   for (;;) {
+    inverse_ = 1 / cell_;
     for (int a = 0; a < 3; ++a) {
       count_[a] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(size[a] / cell_)));
     }

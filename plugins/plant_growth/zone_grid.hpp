@@ -26,7 +26,8 @@ class ZoneGrid {
   ZoneGrid(const Scenario& s, const std::vector<double>& reach, double cell);
 
   // The zones, ascending, whose reach may hold p: every zone that holds p by its test is among
-  // them (beyond the map's box too: its edge cells answer). For a non-finite point, every zone.
+  // them (beyond the map's box too: its edge cells answer). For a non-finite point, and below
+  // ThreatIndex::kMinIndexed zones (where the plain loop is as fast), every zone.
   std::span<const std::uint32_t> at(const Vec3& p) const {
     if (first_.empty() || !p.allFinite()) return every_;
     const std::size_t c =
@@ -35,6 +36,8 @@ class ZoneGrid {
   }
 
   double cell() const { return cell_; }
+  // Whether the cells have lists of their own (false: every point gets every zone).
+  bool gridded() const { return !first_.empty(); }
 
  private:
   static constexpr std::size_t kMaxCells = std::size_t{1} << 21;
@@ -42,13 +45,14 @@ class ZoneGrid {
 
   // The cell of v along axis a, clamped to the grid: floor and clamp never reorder, so a point
   // within a zone's reach falls in a cell of the zone's (clamped) span, beyond the box too.
+  // Clamped before the truncation, which is then the floor. (Hot: a multiplication, no floor.)
   std::size_t index(double v, int a) const {
-    const double f = std::floor((v - origin_[a]) / cell_);
+    const double f = (v - origin_[a]) * inverse_;
     return static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(count_[a] - 1)));
   }
 
   Vec3 origin_ = Vec3::Zero();
-  double cell_ = 1;
+  double cell_ = 1, inverse_ = 1;  // inverse_ = 1 / cell_
   std::size_t count_[3] = {1, 1, 1};
   std::vector<std::uint32_t> first_;  // cell c's zones are zones_[first_[c] .. first_[c + 1])
   std::vector<std::uint32_t> zones_;
