@@ -68,7 +68,7 @@ TEST_CASE("plant growth: a grid cell's zones hold every zone that reaches its po
     for (const ThreatZone& zone : s->zones) reach.push_back(zone.radii.danger);
     for (const double cell : {7.0, 25.0, 400.0}) {
       CAPTURE(cell);
-      const plant_growth::ZoneGrid grid(*s, reach, cell);
+      const plant_growth::ZoneGrid grid(*s, reach, cell, 0);  // gridded whatever the count
       Rng rng(count + 23);
       for (int q = 0; q < 300; ++q) {
         // Inside the box, on its edges, and beyond it.

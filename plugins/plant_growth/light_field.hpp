@@ -117,7 +117,7 @@ class LightField {
   bool all_shadowed_ = false;
   std::size_t last_shadower_ = std::numeric_limits<std::size_t>::max();  // none yet
   bool danger_shadow_ = false;
-  // Below ThreatIndex::kMinIndexed threats the grids hold every zone in every cell: then the
+  // Below ZoneGrid::kMinGridded threats the grids hold every zone in every cell: then the
   // zones that can hold some cube are picked per bud instead, as the plain loop did.
   bool per_bud_ = false;
   std::vector<std::uint32_t> near_zones_, danger_zones_;

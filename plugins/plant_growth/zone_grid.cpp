@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "sprout/scenario/threat_index.hpp"
-
 namespace sprout::plant_growth {
 namespace {
 
@@ -32,13 +30,14 @@ void heights(const ThreatZone& zone, double e, double& lo, double& hi) {
 
 }  // namespace
 
-ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double cell) {
+ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double cell,
+                   std::size_t min_gridded) {
   const std::size_t n = s.zones.size();
   every_.resize(n);
   std::iota(every_.begin(), every_.end(), std::uint32_t{0});
   origin_ = s.bounds.min;
   const Vec3 size = (s.bounds.max - s.bounds.min).cwiseMax(0.0);
-  if (n < ThreatIndex::kMinIndexed || !size.allFinite() || !(cell > 0)) return;  // every_ answers
+  if (n < min_gridded || !size.allFinite() || !(cell > 0)) return;  // every_ answers
   cell_ = std::max(cell, std::cbrt(size.prod() / static_cast<double>(kMaxCells)));
   // The cells a zone covers, clamped to the grid: lo[a] .. hi[a] along axis a.
   struct Span {

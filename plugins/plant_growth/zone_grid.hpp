@@ -19,15 +19,22 @@ namespace sprout::plant_growth {
 
 class ZoneGrid {
  public:
+  // Below this many zones the light field picks the zones near a bud once per bud instead, which
+  // is cheaper there. Measured (callgrind, the growth runs of `sprout plan` on the 1 km scaling
+  // map, 2026-12-18): per bud / grid = 0.79 at 10 threats, 0.89 at 30 and 100, 0.99 at 300.
+  static constexpr std::size_t kMinGridded = 300;
+
   // reach[o]: how far zone o's test can reach from its centre (a point farther than reach[o] from
   // it, horizontally, or for a sphere in height, is outside the zone for that test); a cylinder
   // reaches only its z range. cell: the cubic cells' side, widened so that the grid holds at most
   // kMaxCells cells and kMaxEntries list entries.
-  ZoneGrid(const Scenario& s, const std::vector<double>& reach, double cell);
+  // Below min_gridded zones the cells stay empty and every point gets every zone.
+  ZoneGrid(const Scenario& s, const std::vector<double>& reach, double cell,
+           std::size_t min_gridded = kMinGridded);
 
   // The zones, ascending, whose reach may hold p: every zone that holds p by its test is among
   // them (beyond the map's box too: its edge cells answer). For a non-finite point, and below
-  // ThreatIndex::kMinIndexed zones (where the plain loop is as fast), every zone.
+  // min_gridded zones, every zone.
   std::span<const std::uint32_t> at(const Vec3& p) const {
     if (first_.empty() || !p.allFinite()) return every_;
     const std::size_t c =
