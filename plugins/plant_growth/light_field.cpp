@@ -63,6 +63,10 @@ LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
       lookup_(own_lookup_.get()),
       danger_shadow_(danger_shadow) {
   per_bud_ = !lookup_ || !lookup_->solid.gridded();
+  // The lists hold at most every zone: reserved once, so that illuminate() never allocates.
+  shadow_zones_.reserve(model.scenario().zones.size());
+  near_zones_.reserve(model.scenario().zones.size());
+  danger_zones_.reserve(model.scenario().zones.size());
   light_.assign(lattice.size(), 0.0);
   column_ground_.assign(lattice.columns(), 0.0);
   column_stamp_.assign(lattice.columns(), 0);
@@ -161,6 +165,22 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   return light;
 }
 
+// One zone the sight index answers for this bud: false (the pass ends) when it shadows every cube.
+bool LightField::sort_shadow(std::size_t o) {
+  const ThreatZone& zone = model_->scenario().zones[o];
+  const Vec3& target = model_->scenario().target;
+  const double r = model_->radius(o);
+  if (segment_distance_lower_bound(zone, bud_, target) - radius_ > r) return true;
+  if (shadows_every_cube(zone, r, bud_, target, radius_)) {
+    all_shadowed_ = true;
+    last_shadower_ = o;
+    shadow_zones_.clear();
+    return false;
+  }
+  shadow_zones_.push_back(o);
+  return true;
+}
+
 void LightField::illuminate(const Vec3& bud) {
   const Scenario& s = model_->scenario();
   const Vec3& target = s.target;
@@ -196,20 +216,10 @@ void LightField::illuminate(const Vec3& bud) {
   all_shadowed_ = last_shadower_ < s.zones.size() &&
                   shadows_every_cube(s.zones[last_shadower_], model_->radius(last_shadower_), bud,
                                      target, radius_);
-  if (!all_shadowed_)
-    lookup_->sight.along(bud, target, [&](std::size_t o) {
-      const ThreatZone& zone = s.zones[o];
-      const double r = model_->radius(o);
-      if (segment_distance_lower_bound(zone, bud, target) - radius_ > r) return true;
-      if (shadows_every_cube(zone, r, bud, target, radius_)) {
-        all_shadowed_ = true;
-        last_shadower_ = o;
-        shadow_zones_.clear();
-        return false;
-      }
-      shadow_zones_.push_back(o);
-      return true;
-    });
+  if (!all_shadowed_) {
+    // The visit captures one pointer, which std::function keeps without allocating.
+    lookup_->sight.along(bud, target, [this](std::size_t o) { return sort_shadow(o); });
+  }
   const HeightField* ground = s.terrain.get();
   // Cubes at or above the terrain's block maximum + R_u cannot touch the ground.
   terrain_floor_ = ground ? ground->max_height_in(bud.x() - radius_, bud.x() + radius_,
@@ -304,11 +314,18 @@ double LightField::bud_light(const Vec3& bud) const {
   // its solid radius of that line, well inside its box.
   bool occluded = last_shadower_ < model_->scenario().zones.size() &&
                   model_->occludes(last_shadower_, bud, target);
-  if (!occluded)
-    lookup_->sight.along(bud, target, [&](std::size_t o) {
-      occluded = model_->occludes(o, bud, target);
-      return !occluded;
+  if (!occluded) {
+    struct Ask {
+      const ObstacleModel* model;
+      const Vec3 *bud, *target;
+      bool* occluded;
+    } ask{model_, &bud, &target, &occluded};
+    // One pointer captured, which std::function keeps without allocating.
+    lookup_->sight.along(bud, target, [a = &ask](std::size_t o) {
+      *a->occluded = a->model->occludes(o, *a->bud, *a->target);
+      return !*a->occluded;
     });
+  }
   return occluded ? light * shadow_factor_ : light;
 }
 

@@ -82,6 +82,7 @@ class LightField {
  private:
   LightField(const ObstacleModel& model, const CubeLattice& lattice,
              std::shared_ptr<const ThreatLookup> own, double shadow_factor, bool danger_shadow);
+  bool sort_shadow(std::size_t zone);
   double cube_light(std::size_t cube, double bound, double floor);
   double ground_under(std::size_t cube, const Vec3& centre);
   double bound(std::size_t cube) const;
