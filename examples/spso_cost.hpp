@@ -15,17 +15,15 @@
 //   J4  per node, the turning angle between its two segments in plan view, when over 45 degrees,
 //       plus the change of climbing angle (atan of rise over plan-view run), when over 45 degrees.
 //
-// The term scores paths of exactly 12 waypoints (defined_waypoints), as SPSO does. Its surrogate,
-// for refinement, is F with the infinite branches continued finitely and the ground bilinear;
-// sprout's own feasibility (the cylinders' hard radii, the band, the terrain) keeps the refined
-// path safe, and its gradient is estimated by finite differences (has_gradient() is false).
+// The cost term built on it, SpsoCost (spso_term.hpp), scores paths of exactly 12 waypoints, as
+// SPSO does; its smooth surrogate for refinement, with an analytic gradient, is spso_surrogate.hpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
 
-#include "sprout/objective/cost_term.hpp"
+#include "sprout/scenario/scenario.hpp"
 
 namespace spso {
 
@@ -67,8 +65,8 @@ struct Parts {
   }
 };
 
-// F and its parts. smooth: the surrogate's variant (finite everywhere, bilinear ground).
-inline Parts spso_parts(const sprout::Scenario& s, const sprout::Waypoints& p, bool smooth) {
+// F and its parts, exactly as SPSO computes them.
+inline Parts spso_parts(const sprout::Scenario& s, const sprout::Waypoints& p) {
   Parts out;
   const std::size_t n = p.size();
   for (std::size_t k = 0; k + 1 < n; ++k) out.j[0] += (p[k + 1] - p[k]).norm();  // J1
@@ -79,7 +77,7 @@ inline Parts spso_parts(const sprout::Scenario& s, const sprout::Waypoints& p, b
     for (std::size_t k = 0; k + 1 < n; ++k) {
       const double d = plan_distance(threat.center, p[k], p[k + 1]);
       if (d > threat.radius + size + danger) continue;
-      if (d < threat.radius + size && !smooth && out.infinite.empty()) {
+      if (d < threat.radius + size && out.infinite.empty()) {
         out.infinite = "segment " + std::to_string(k) + " collides with threat " +
                        std::to_string(o) + " (SPSO's J2)";
       }
@@ -89,10 +87,8 @@ inline Parts spso_parts(const sprout::Scenario& s, const sprout::Waypoints& p, b
 
   const double middle = 0.5 * (s.altitude.min + s.altitude.max);  // J3, nodes only
   for (std::size_t k = 1; k + 1 < n; ++k) {
-    const double ground =
-        smooth ? s.ground(p[k].x(), p[k].y()) : nearest_pixel_ground(s, p[k].x(), p[k].y());
-    const double h = p[k].z() - ground;
-    if (h < 0 && !smooth && out.infinite.empty()) {
+    const double h = p[k].z() - nearest_pixel_ground(s, p[k].x(), p[k].y());
+    if (h < 0 && out.infinite.empty()) {
       out.infinite = "node " + std::to_string(k) + " is below the ground (SPSO's J3)";
     }
     out.j[2] += std::fabs(h - middle);
@@ -110,35 +106,5 @@ inline Parts spso_parts(const sprout::Scenario& s, const sprout::Waypoints& p, b
   }
   return out;
 }
-
-class SpsoCost final : public sprout::CostTerm {
- public:
-  std::string name() const override { return "spso"; }
-  std::string description() const override {
-    return "SPSO's cost F = 5 J1 + J2 + 10 J3 + J4 (Phung & Ha 2021), on start + 10 nodes + goal";
-  }
-  double value(const sprout::Scenario& s, const sprout::Waypoints& p) const override {
-    return spso_parts(s, p, false).total();
-  }
-  std::string infeasibility(const sprout::Scenario& s, const sprout::Waypoints& p) const override {
-    return spso_parts(s, p, false).infinite;
-  }
-  double surrogate(const sprout::Scenario& s, const sprout::Waypoints& p,
-                   sprout::Waypoints*) const override {
-    return spso_parts(s, p, true).total();
-  }
-  std::size_t defined_waypoints() const override { return kNodes + 2; }
-  // Over feasible paths (12 waypoints in the box): J1 <= 11 D, J2 <= 11 (s + D) per threat,
-  // J3 <= 10 max(middle, box height), J4 <= 10 (180 + 180).
-  std::optional<double> feasible_bound(const sprout::Scenario& s) const override {
-    const double segments = kNodes + 1, diagonal = (s.bounds.max - s.bounds.min).norm();
-    const double size = s.uav.safe_radius, danger = kDangerPerSize * size;
-    const double middle = 0.5 * (s.altitude.min + s.altitude.max);
-    const double height = s.bounds.max.z() - s.bounds.min.z();
-    const double threats = static_cast<double>(s.threats.size());
-    return kWeights[0] * segments * diagonal + kWeights[1] * threats * segments * (size + danger) +
-           kWeights[2] * kNodes * std::max(middle, height) + kWeights[3] * kNodes * 360.0;
-  }
-};
 
 }  // namespace spso

@@ -49,7 +49,8 @@ TEST_CASE("spso plugin: planned on SPSO's cost, the path is feasible and scored 
   const json j = parse_json(r.out);
   REQUIRE(j.at("feasible") == true);
   CHECK(j.at("path").size() == 12);  // the term's 12 waypoints, from evaluation.samples
-  CHECK(j.at("finite_difference_gradients") == json::array({"spso"}));
+  // The term's surrogate has its own gradient (spso_surrogate.hpp): no finite differences.
+  CHECK_FALSE(j.contains("finite_difference_gradients"));
   // Z is F alone: the built-in terms weigh 0, so Z equals the spso term's value.
   CHECK(j.at("cost").at("total") == j.at("cost").at("spso"));
   CHECK(contains(r.err, "Z = "));
