@@ -136,6 +136,11 @@ Command add_plan_command(CLI::App& app) {
                    "Wall time per refined candidate, seconds (0: none)")
       ->capture_default_str();
   command
+      ->add_option("--refine-within", o->setup.refine_within,
+                   "Refine only candidates whose Z is within this fraction of the best one's (0: "
+                   "all)")
+      ->capture_default_str();
+  command
       ->add_option("--refine-evaluations", o->setup.refine_evaluations,
                    "Evaluations per refined candidate")
       ->capture_default_str();
@@ -143,6 +148,10 @@ Command add_plan_command(CLI::App& app) {
       "--shortcut-evaluations", [o](std::size_t e) { o->setup.shortcut_evaluations = e; },
       "Exact evaluations of the control-point shortcut before each candidate's refinement "
       "(0: none; default: the refiner's, 200, ipopt 0)");
+  command->add_option_function<std::size_t>(
+      "--polish-evaluations", [o](std::size_t e) { o->setup.polish_evaluations = e; },
+      "Exact evaluations of the waypoint polish of the best refined path (0: none; default 1000; "
+      "only with as many control points as waypoints)");
   command
       ->add_option("--threads", o->setup.threads,
                    "Threads of the seeding and candidates refined at once (0: one per core); the "

@@ -27,11 +27,12 @@ class SurrogateWithoutGradient final : public CostTerm {
   }
 };
 
-// small_scenario's box (band 0-100 m, so the band's middle is 50 m) with one cylinder at (0, 20)
-// of radius 3 and a ground of 10 m cells whose height varies from cell to cell.
+// small_scenario's box (band 0-100 m, so the band's middle is 50 m) with one cylinder at (0, 22)
+// of radius 3, a drone of size 1 (its danger distance 10 m), and a ground of 10 m cells whose
+// height varies from cell to cell.
 Scenario bumpy_scenario() {
   Scenario s = test::small_scenario(nlohmann::json::array({{{"shape", "cylinder"},
-                                                            {"center", {0, 20}},
+                                                            {"center", {0, 22}},
                                                             {"radius", 3},
                                                             {"hard_radius", 4},
                                                             {"danger_radius", 14}}}));
@@ -42,6 +43,7 @@ Scenario bumpy_scenario() {
                                            0.4 * ((r * 7 + c * 13) % 5)));
     }
   }
+  s.uav.safe_radius = 1;
   s.terrain = std::make_shared<HeightField>(21, 21, 10.0, -100.0, -100.0, std::move(heights));
   return s;
 }

@@ -57,3 +57,29 @@ TEST_CASE("spso plugin: planned on SPSO's cost, the path is feasible and scored 
   CHECK(contains(r.err, "(spso "));
   CHECK_FALSE(contains(r.err, "length"));  // weight 0: not in the summary
 }
+
+TEST_CASE("spso plugin: the default pipeline's polish lowers F below SPSO's own best of seed 1") {
+  SPROUT_SKIP_WITHOUT_SHARED_DEM(dem);
+  TempDir dir;
+  const Run r = run_sprout(dir, "plan " + quoted(kSpsoScenario) + " --plugin " +
+                                    quoted(SPROUT_SPSO_PLUGIN) + " --seed 2");
+  check_clean(r);
+  REQUIRE(r.code == 0);
+  const json j = parse_json(r.out);
+  REQUIRE(j.at("feasible") == true);
+  const json& refine = j.at("stages").at(1);
+  REQUIRE(refine.at("stage") == "refine");
+  // Only the candidates within 10 % of the best are refined; the others keep their seeds.
+  bool skipped = false;
+  for (const auto& c : refine.at("candidates")) skipped |= c.at("status") == "skipped";
+  CHECK(skipped);
+  const json& polish = refine.at("polish");
+  CHECK(polish.at("status") == "ok");
+  CHECK(polish.at("moves").get<int>() > 0);
+  CHECK(polish.at("evaluations").get<int>() <= 1000 + 100);
+  CHECK(polish.at("cost").get<double>() < polish.at("before").get<double>());
+  CHECK(polish.at("before") == refine.at("cost"));
+  CHECK(j.at("cost").at("total") == polish.at("cost"));
+  CHECK(j.at("cost").at("total").get<double>() < 4691.969896);  // SPSO's best of its seed 1
+  CHECK(j.at("timing_ms").contains("polish"));
+}

@@ -27,7 +27,13 @@ struct BenchConfig {
   // refined, so that the table compares with and without refinement in one run.
   std::shared_ptr<const Refiner> refiner;
   std::string refiner_name;
-  RefineBudget refine_budget;
+  // Only the competitive candidates are refined, as `sprout plan` does (PlanSetup), so that a
+  // bench's refined rows are the command line's runs.
+  RefineBudget refine_budget = [] {
+    RefineBudget b;
+    b.within = kDefaultRefineWithin;
+    return b;
+  }();
   // Threads of each run's seeding and candidates refined at once (0: one per core).
   std::size_t threads = 0;
   // The objective of each scenario (for example with a plugin's cost terms); when empty, the

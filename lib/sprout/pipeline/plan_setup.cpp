@@ -1,6 +1,7 @@
 #include "sprout/pipeline/plan_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 
 namespace sprout {
@@ -98,6 +99,9 @@ void PlanSetup::validate() const {
   validate_spline(control_points, degree);
   validate_time_limit(time_limit, "time_limit");
   validate_time_limit(refine_time_limit, "refine_time_limit");
+  if (!(refine_within >= 0 && std::isfinite(refine_within))) {
+    throw InputError("refine_within", "must be a finite number >= 0 (0: refine every candidate)");
+  }
   validate_threads(threads);
 }
 
@@ -120,8 +124,10 @@ PlanAssembly build_plan(const PlanSetup& setup, const SeederRegistry& seeders,
   if (setup.refining()) out.refiner = refiners.create(out.refiner_method, out.refiner_options);
   out.spline = {setup.control_points, setup.degree};
   out.request.seeding = {setup.seed, {setup.iterations, setup.evaluations, 0}, setup.candidates};
-  out.request.refine_budget = {setup.refine_evaluations, 0, setup.refine_time_limit};
+  out.request.refine_budget = {setup.refine_evaluations, 0, setup.refine_time_limit,
+                               setup.refine_within};
   out.request.shortcut_evaluations = setup.shortcut_evaluations;
+  out.request.polish_evaluations = setup.polish_evaluations;
   out.request.time_limit = setup.time_limit;
   out.request.threads = setup.threads;
   return out;

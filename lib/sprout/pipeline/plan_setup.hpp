@@ -66,7 +66,13 @@ struct PlanSetup {
   std::size_t refine_evaluations = 2000;
   // Per refined candidate, before its solver; 0: none; unset: the refiner's default (200; ipopt 0).
   std::optional<std::size_t> shortcut_evaluations;
-  double refine_time_limit = 0;        // per refined candidate, seconds (0: none)
+  // Of the best refined path, after its solver; 0: none; unset: kDefaultPolishEvaluations (it
+  // runs only with as many control points as waypoints: waypoint_polish.hpp).
+  std::optional<std::size_t> polish_evaluations;
+  double refine_time_limit = 0;  // per refined candidate, seconds (0: none)
+  // Refine only candidates whose Z is within this fraction of the best one's (RefineBudget::within;
+  // 0: all).
+  double refine_within = kDefaultRefineWithin;
   std::size_t threads = 0;             // 0: one per core
   std::vector<OptionSetting> options;  // applied in this order
 

@@ -43,6 +43,44 @@ Candidate straight_line_candidate(const Problem& problem) {
   return c;
 }
 
+// The waypoint polish of the best refined path (waypoint_polish.hpp), within what is left of
+// the time limit; a polished path that ranks lower than another candidate cannot happen (it only
+// gets cheaper), but the candidates are re-ranked all the same.
+void polish_best(const Problem& problem, const PlanRequest& request,
+                 std::chrono::steady_clock::time_point started, PlanResult& out) {
+  const std::size_t evaluations = request.polish_evaluations.value_or(kDefaultPolishEvaluations);
+  if (evaluations == 0 || out.candidates.empty()) return;
+  double seconds = 0;
+  if (request.time_limit > 0) {
+    seconds = request.time_limit - seconds_since(started);
+    if (seconds <= 0) {
+      out.polish_stage.status = "skipped";
+      out.polish_stage.message = "no time left for the polish within --time-limit";
+      return;
+    }
+  }
+  const auto polish_started = std::chrono::steady_clock::now();
+  try {
+    out.polish = polish_waypoints(problem, out.candidates.front(), evaluations, seconds,
+                                  request.threads, request.control);
+    if (!out.polish->skipped.empty()) {
+      out.polish_stage.status = "skipped";
+      out.polish_stage.message = out.polish->skipped;
+    } else if (out.polish->moves > 0) {
+      out.candidates.front() = out.polish->candidate;
+      rank_candidates(out.candidates);
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. a user's cost term that throws
+    out.polish.reset();
+    out.polish_stage.status = "failed";
+    out.polish_stage.message =
+        std::string("the polish failed; the refined path stands: ") + e.what();
+  }
+  out.polish_stage.seconds = seconds_since(polish_started);
+}
+
 }  // namespace
 
 std::string PlanResult::failure_reason() const {
@@ -63,9 +101,9 @@ std::string PlanResult::failure_reason() const {
     }
     const std::string line =
         !straight_line_reported ? ""
-        : blocks.empty()        ? "; the straight start-target line is reported instead"
-                                : "; the straight start-target line is reported instead; it fails: " +
-                               blocks;
+        : blocks.empty()
+            ? "; the straight start-target line is reported instead"
+            : "; the straight start-target line is reported instead; it fails: " + blocks;
     return "no feasible path: no path reached the target" + in + ": " + advice + line;
   }
   return "no feasible path" + in +
@@ -172,6 +210,8 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
         out.refine_stage.message = std::string("the refiner failed; the seeds stand: ") + e.what();
       }
       out.refine_stage.seconds = seconds_since(refine_started);
+      if (out.refinement && out.refine_stage.status == "ok")
+        polish_best(problem, request, started, out);
     }
   } else if (refiner) {
     out.refine_stage.status = "skipped";

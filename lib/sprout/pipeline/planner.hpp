@@ -8,6 +8,7 @@
 #include "sprout/pipeline/control_shortcut.hpp"
 #include "sprout/pipeline/refiner.hpp"
 #include "sprout/pipeline/seeder.hpp"
+#include "sprout/pipeline/waypoint_polish.hpp"
 
 namespace sprout {
 
@@ -18,6 +19,10 @@ struct PlanRequest {
   // between seeding and refinement (control_shortcut.hpp); 0: none, refinement starts from the
   // seeds themselves; unset: the refiner's default_shortcut_evaluations().
   std::optional<std::size_t> shortcut_evaluations;
+  // When refining: exact evaluations of the waypoint polish of the best refined path
+  // (waypoint_polish.hpp); 0: none; unset: kDefaultPolishEvaluations. It runs only where the
+  // waypoints are free (as many control points as waypoints) and says so otherwise.
+  std::optional<std::size_t> polish_evaluations;
   // The whole plan, seconds (0: none). When refining, the seeder may use at most
   // seed_time_share of it; refinement gets whatever is left, shared among the candidates.
   double time_limit = 0;
@@ -47,7 +52,8 @@ struct PlanResult {
   SeedResult seeding;
   std::optional<ShortcutStage> shortcut;   // when the shortcut ran (the refiner's starting points)
   std::optional<RefineResult> refinement;  // when a refiner ran
-  StageOutcome seed_stage, shortcut_stage, refine_stage;
+  std::optional<PolishResult> polish;      // when the polish was tried (after refinement)
+  StageOutcome seed_stage, shortcut_stage, refine_stage, polish_stage;
   std::vector<Candidate> candidates;  // the final ones, best exact Z first
   double seconds = 0;                 // the whole plan
   bool straight_line_reported = false;

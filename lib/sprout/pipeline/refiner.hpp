@@ -19,11 +19,22 @@ struct RefineBudget {
   std::size_t evaluations = 2000;  // objective (and constraint) evaluations
   std::size_t iterations = 0;
   double seconds = 0;
+  // Refine only the competitive candidates: those whose exact Z is at most (1 + within) times
+  // the best candidate's (for a negative best, within |best| above it); the others keep their
+  // seeds, reported "skipped". A corridor that starts far costlier rarely ends cheaper, and its
+  // solve is often the longest (docs/comparison.md, SPSO's benchmark). 0: refine every candidate
+  // (a library caller's default; the front ends use kDefaultRefineWithin).
+  double within = 0;
   // Optional: a stop request ends the solve at its next check, as a spent time budget does, and
   // candidates not yet started keep their seeds; each finished candidate is reported to it
   // (stage "refine").
   RunControl* control = nullptr;
 };
+
+// The `within` of the command line's, Python's, bench's and batch's plans (PlanSetup, BenchConfig):
+// on SPSO's benchmark it leaves the results as they were and cuts the refine stage to a third
+// (docs/refinement.md).
+inline constexpr double kDefaultRefineWithin = 0.1;
 
 // One point a solver offers for a candidate.
 struct ProposedPoint {

@@ -89,10 +89,12 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
       reports = refine_reports(*result.refinement, evaluations);
       for (const auto& r : result.refinement->reports) refine_times.push_back(r.seconds * 1000.0);
     }
-    json stage = stage_json(
-        "refine", labels.refiner, result.refine_stage,
-        result.refinement ? best_cost(result.candidates) : std::numeric_limits<double>::infinity(),
-        evaluations);
+    const bool polished = result.polish && result.polish->moves > 0;
+    // The refiner's own best: before the polish, when it improved the path.
+    const double refined = polished            ? result.polish->before
+                           : result.refinement ? best_cost(result.candidates)
+                                               : std::numeric_limits<double>::infinity();
+    json stage = stage_json("refine", labels.refiner, result.refine_stage, refined, evaluations);
     stage["candidates"] = reports;
     if (result.shortcut || result.shortcut_stage.status != "ok") {
       // The control-point shortcut the refiner started from (control_shortcut.hpp).
@@ -104,6 +106,19 @@ json plan_result_to_json(const PlanResult& result, const PlanLabels& labels) {
           {"evaluations", result.shortcut ? result.shortcut->evaluations : 0},
           {"shortcuts", result.shortcut ? result.shortcut->shortcuts : 0}};
       timing["shortcut"] = result.shortcut_stage.seconds * 1000.0;
+    }
+    if (result.polish || result.polish_stage.status != "ok") {
+      // The waypoint polish of the best refined path on the exact cost (waypoint_polish.hpp).
+      stage["polish"] = {
+          {"status", result.polish_stage.status},
+          {"message", result.polish_stage.message},
+          {"before", finite_or_null(result.polish ? result.polish->before
+                                                  : std::numeric_limits<double>::infinity())},
+          {"cost", finite_or_null(result.polish ? result.polish->candidate.evaluation.total
+                                                : std::numeric_limits<double>::infinity())},
+          {"evaluations", result.polish ? result.polish->evaluations : 0},
+          {"moves", result.polish ? result.polish->moves : 0}};
+      timing["polish"] = result.polish_stage.seconds * 1000.0;
     }
     stages.push_back(stage);
     timing["refine"] = result.refine_stage.seconds * 1000.0;
