@@ -68,10 +68,12 @@ class Polisher {
     return problem_.objective->total(basis_.evaluate(controls_.controls(w)));
   }
 
-  // Scores moves 0..count-1 (make(i) builds move i) at once; keeps the cheapest if it lowers z.
-  bool best_of(std::size_t count, const std::function<Waypoints(std::size_t)>& make) {
+  // Scores moves 0..count-1 (make(i) builds move i), on up to `threads` threads at once; keeps
+  // the cheapest if it lowers z.
+  bool best_of(std::size_t count, std::size_t threads,
+               const std::function<Waypoints(std::size_t)>& make) {
     std::vector<double> z(count, std::numeric_limits<double>::infinity());
-    parallel_for(count, worker_count(threads_, count),
+    parallel_for(count, worker_count(threads, count),
                  [&](std::size_t i) { z[i] = score(make(i)); });
     evaluations_ += count;
     const auto best = std::min_element(z.begin(), z.end());  // the earliest of equal ones
@@ -93,7 +95,10 @@ class Polisher {
       while (kept && !spent(until)) {
         kept = false;
         for (std::size_t i = 1; i + 1 < n && !spent(until); ++i) {
-          kept |= best_of(6, [&](std::size_t move) {
+          // On the calling thread: six moves are too few to pay for starting threads, which
+          // on a loaded machine can wait a time slice each (the polish took 190-290 ms instead
+          // of 30-50 ms so).
+          kept |= best_of(6, 1, [&](std::size_t move) {
             Waypoints t = w_;
             t[i][static_cast<int>(move / 2)] += (move % 2 == 0 ? h : -h);
             return t;
@@ -106,7 +111,7 @@ class Polisher {
   // Every interior waypoint k taken out and put back on every segment j of what remains.
   bool relocation() {
     const std::size_t n = w_.size(), interior = n - 2, segments = n - 2;
-    return best_of(interior * segments, [&](std::size_t move) {
+    return best_of(interior * segments, threads_, [&](std::size_t move) {
       const std::size_t k = 1 + move / segments, j = move % segments;
       Waypoints rest;
       rest.reserve(n);

@@ -10,7 +10,8 @@
 //     the mean segment down to 1/1280 of it (compass search, Kolda, Lewis & Torczon 2003);
 //   - a relocation: one interior waypoint taken out of the path and put back 1 % of the way
 //     along another segment, where it changes the path's shape least (collinear, no new turn).
-// Each batch of moves is scored at once and the cheapest feasible one is kept if it lowers Z.
+// Each batch of moves is scored at once (a relocation's on several threads) and the cheapest
+// feasible one is kept if it lowers Z.
 // It needs the waypoints to be free: as many control points as waypoints, so that the clamped
 // B-spline's collocation matrix is square and invertible and any waypoints have control points
 // (otherwise it does not run and says why).
