@@ -153,7 +153,8 @@ void bind_plan(py::module_& m) {
          std::size_t refine_evaluations, double refine_time_limit,
          std::optional<std::size_t> shortcut_evaluations, const std::optional<py::dict>& options,
          const std::optional<py::dict>& refine_options, std::size_t threads,
-         const std::string& html, const std::optional<py::function>& progress) {
+         const std::string& html, const std::optional<py::function>& progress, double refine_within,
+         std::optional<std::size_t> polish_evaluations) {
         PlanSetup setup;
         setup.seeder = seeder;
         setup.refiner = refiner;
@@ -167,6 +168,8 @@ void bind_plan(py::module_& m) {
         setup.refine_evaluations = refine_evaluations;
         setup.refine_time_limit = refine_time_limit;
         setup.shortcut_evaluations = shortcut_evaluations;
+        setup.refine_within = refine_within;
+        setup.polish_evaluations = polish_evaluations;
         setup.threads = threads;
         return plan(problem, std::move(setup), options, refine_options, html, progress);
       },
@@ -177,6 +180,7 @@ void bind_plan(py::module_& m) {
       py::arg("refine_time_limit") = 0.0, py::arg("shortcut_evaluations") = py::none(),
       py::arg("options") = py::none(), py::arg("refine_options") = py::none(),
       py::arg("threads") = 0, py::arg("html") = "", py::arg("progress") = py::none(),
+      py::arg("refine_within") = kDefaultRefineWithin, py::arg("polish_evaluations") = py::none(),
       "Plan as `sprout plan` does (seed, refine, accept by exact Z, one time limit) on a "
       "Scenario or an Objective (for your own weights); returns the result JSON as a dict. "
       "threads: threads of the seeding and candidates refined at once (0: one per core); the "

@@ -241,6 +241,23 @@ class PlanTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "threads.*256"):
             sprout.plan(scenario, threads=257)
 
+    def test_plan_refine_within_and_polish_as_the_command_line(self):
+        scenario = sprout.load_scenario("paper")
+        every = sprout.plan(scenario, seed=2, iterations=25, refine_within=0, polish_evaluations=0)
+        cli = sprout_cli("plan", "paper", "--seed", "2", "--iterations", "25", "--refine-within",
+                         "0", "--polish-evaluations", "0", "--quiet")
+        for result in (every, cli):
+            del result["timing_ms"]
+        self.assertEqual(every, cli)
+        refine = every["stages"][1]
+        self.assertNotIn("skipped", [c["status"] for c in refine["candidates"]])
+        self.assertNotIn("polish", refine)  # 0: not tried
+        # By default it is tried, and says why it does not run on paper's 100 waypoints.
+        default = sprout.plan(scenario, seed=2, iterations=25)
+        self.assertEqual(default["stages"][1]["polish"]["status"], "skipped")
+        with self.assertRaisesRegex(ValueError, "refine_within"):
+            sprout.plan(scenario, refine_within=-1)
+
     def test_plan_with_own_weights_and_options(self):
         objective = sprout.Objective(sprout.load_scenario("paper"), weights={"threat": 2})
         r = sprout.plan(objective, seeder="pso", refiner="none", seed=3, iterations=15,
