@@ -58,11 +58,11 @@ TEST_CASE("spso plugin: planned on SPSO's cost, the path is feasible and scored 
   CHECK_FALSE(contains(r.err, "length"));  // weight 0: not in the summary
 }
 
-TEST_CASE("spso plugin: the default pipeline's polish lowers F below SPSO's own best of seed 1") {
+TEST_CASE("spso plugin: the polish lowers F below SPSO's own best of seed 1, refined within 10 %") {
   SPROUT_SKIP_WITHOUT_SHARED_DEM(dem);
   TempDir dir;
   const Run r = run_sprout(dir, "plan " + quoted(kSpsoScenario) + " --plugin " +
-                                    quoted(SPROUT_SPSO_PLUGIN) + " --seed 2");
+                                    quoted(SPROUT_SPSO_PLUGIN) + " --seed 2 --refine-within 0.1");
   check_clean(r);
   REQUIRE(r.code == 0);
   const json j = parse_json(r.out);

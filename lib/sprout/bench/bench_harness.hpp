@@ -27,8 +27,8 @@ struct BenchConfig {
   // refined, so that the table compares with and without refinement in one run.
   std::shared_ptr<const Refiner> refiner;
   std::string refiner_name;
-  // Only the competitive candidates are refined, as `sprout plan` does (PlanSetup), so that a
-  // bench's refined rows are the command line's runs.
+  // Refined as `sprout plan` refines (PlanSetup's refine_within), so that a bench's refined rows
+  // are the command line's runs.
   RefineBudget refine_budget = [] {
     RefineBudget b;
     b.within = kDefaultRefineWithin;

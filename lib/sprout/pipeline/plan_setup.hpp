@@ -71,7 +71,7 @@ struct PlanSetup {
   std::optional<std::size_t> polish_evaluations;
   double refine_time_limit = 0;  // per refined candidate, seconds (0: none)
   // Refine only candidates whose Z is within this fraction of the best one's (RefineBudget::within;
-  // 0: all).
+  // 0, the default: all).
   double refine_within = kDefaultRefineWithin;
   std::size_t threads = 0;             // 0: one per core
   std::vector<OptionSetting> options;  // applied in this order

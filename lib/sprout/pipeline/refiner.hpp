@@ -23,7 +23,7 @@ struct RefineBudget {
   // the best candidate's (for a negative best, within |best| above it); the others keep their
   // seeds, reported "skipped". A corridor that starts far costlier rarely ends cheaper, and its
   // solve is often the longest (docs/comparison.md, SPSO's benchmark). 0: refine every candidate
-  // (a library caller's default; the front ends use kDefaultRefineWithin).
+  // (the default; the front ends use kDefaultRefineWithin, 0 too).
   double within = 0;
   // Optional: a stop request ends the solve at its next check, as a spent time budget does, and
   // candidates not yet started keep their seeds; each finished candidate is reported to it
@@ -32,9 +32,10 @@ struct RefineBudget {
 };
 
 // The `within` of the command line's, Python's, bench's and batch's plans (PlanSetup, BenchConfig):
-// on SPSO's benchmark it leaves the results as they were and cuts the refine stage to a third
-// (docs/refinement.md).
-inline constexpr double kDefaultRefineWithin = 0.1;
+// every candidate. 0.1 cuts SPSO's refine stage to a third for the same results, but on `paper`
+// RRT's worst run of `bench --iterations 50` ends at 1162.0 instead of 1070.7, its winning
+// corridor's seed being more than 10 % above the best seed (docs/refinement.md).
+inline constexpr double kDefaultRefineWithin = 0;
 
 // One point a solver offers for a candidate.
 struct ProposedPoint {
