@@ -49,10 +49,37 @@ TEST_CASE("spso plugin: planned on SPSO's cost, the path is feasible and scored 
   const json j = parse_json(r.out);
   REQUIRE(j.at("feasible") == true);
   CHECK(j.at("path").size() == 12);  // the term's 12 waypoints, from evaluation.samples
-  CHECK(j.at("finite_difference_gradients") == json::array({"spso"}));
+  // The term's surrogate has its own gradient (spso_surrogate.hpp): no finite differences.
+  CHECK_FALSE(j.contains("finite_difference_gradients"));
   // Z is F alone: the built-in terms weigh 0, so Z equals the spso term's value.
   CHECK(j.at("cost").at("total") == j.at("cost").at("spso"));
   CHECK(contains(r.err, "Z = "));
   CHECK(contains(r.err, "(spso "));
   CHECK_FALSE(contains(r.err, "length"));  // weight 0: not in the summary
+}
+
+TEST_CASE("spso plugin: the polish lowers F below SPSO's own best of seed 1, refined within 10 %") {
+  SPROUT_SKIP_WITHOUT_SHARED_DEM(dem);
+  TempDir dir;
+  const Run r = run_sprout(dir, "plan " + quoted(kSpsoScenario) + " --plugin " +
+                                    quoted(SPROUT_SPSO_PLUGIN) + " --seed 2 --refine-within 0.1");
+  check_clean(r);
+  REQUIRE(r.code == 0);
+  const json j = parse_json(r.out);
+  REQUIRE(j.at("feasible") == true);
+  const json& refine = j.at("stages").at(1);
+  REQUIRE(refine.at("stage") == "refine");
+  // Only the candidates within 10 % of the best are refined; the others keep their seeds.
+  bool skipped = false;
+  for (const auto& c : refine.at("candidates")) skipped |= c.at("status") == "skipped";
+  CHECK(skipped);
+  const json& polish = refine.at("polish");
+  CHECK(polish.at("status") == "ok");
+  CHECK(polish.at("moves").get<int>() > 0);
+  CHECK(polish.at("evaluations").get<int>() <= 1000 + 100);
+  CHECK(polish.at("cost").get<double>() < polish.at("before").get<double>());
+  CHECK(polish.at("before") == refine.at("cost"));
+  CHECK(j.at("cost").at("total") == polish.at("cost"));
+  CHECK(j.at("cost").at("total").get<double>() < 4691.969896);  // SPSO's best of its seed 1
+  CHECK(j.at("timing_ms").contains("polish"));
 }
