@@ -14,6 +14,7 @@
 #include "plant_growth/cube_lattice.hpp"
 #include "plant_growth/light_field.hpp"
 #include "plant_growth/zone_grid.hpp"
+#include "random_threats.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/path/obstacle_model.hpp"
 #include "sprout/scenario/scenario.hpp"
@@ -36,22 +37,7 @@ std::shared_ptr<Scenario> lookup_scene(std::size_t count, std::uint64_t seed) {
   s->target = Vec3(kLookupSide - 10, kLookupSide - 10, 200);
   s->altitude.min = 0;
   s->altitude.max = 400;
-  for (std::size_t i = 0; i < count; ++i) {
-    Threat t;
-    t.center = Vec3(rng.uniform(0, kLookupSide), rng.uniform(0, kLookupSide), rng.uniform(50, 350));
-    t.radius = rng.uniform(3, 60);
-    if (rng.uniform() < 1.0 / 3) {
-      t.shape = ThreatShape::cylinder;
-      if (rng.uniform() < 0.5) {
-        t.z_min = rng.uniform(0, 200);
-        t.z_max = t.z_min + rng.uniform(20, 200);
-      }
-    }
-    const double pick = rng.uniform();
-    if (pick < 0.1) t.hard_radius = t.radius * rng.uniform(1.0, 3.0);
-    if (pick > 0.9) t.danger_radius = t.radius * rng.uniform(0.5, 4.0);
-    s->threats.push_back(t);
-  }
+  s->threats = test::random_threats(count, kLookupSide, rng);
   build_derived(*s);
   return s;
 }

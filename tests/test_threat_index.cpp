@@ -11,6 +11,7 @@
 #include "plant_growth/avoidance_cone.hpp"
 #include "plant_growth/growth.hpp"
 #include "plant_growth/threat_lookup.hpp"
+#include "random_threats.hpp"
 #include "rrt/rrt_tree.hpp"
 #include "sprout/base/rng.hpp"
 #include "sprout/objective/feasibility_penalty.hpp"
@@ -26,29 +27,6 @@ namespace {
 
 constexpr double kSide = 2000;  // m, the scenes' square box (0..400 m high)
 
-// `count` random threats over the box, a third of them cylinders (half of those endless), some
-// with hard or danger radii of their own (a danger radius below the hard one among them).
-std::vector<Threat> random_threats(std::size_t count, Rng& rng) {
-  std::vector<Threat> threats;
-  for (std::size_t i = 0; i < count; ++i) {
-    Threat t;
-    t.center = Vec3(rng.uniform(0, kSide), rng.uniform(0, kSide), rng.uniform(50, 350));
-    t.radius = rng.uniform(3, 60);
-    if (rng.uniform() < 1.0 / 3) {
-      t.shape = ThreatShape::cylinder;
-      if (rng.uniform() < 0.5) {
-        t.z_min = rng.uniform(0, 200);
-        t.z_max = t.z_min + rng.uniform(20, 200);
-      }
-    }
-    const double pick = rng.uniform();
-    if (pick < 0.1) t.hard_radius = t.radius * rng.uniform(1.0, 3.0);
-    if (pick > 0.9) t.danger_radius = t.radius * rng.uniform(0.5, 4.0);
-    threats.push_back(t);
-  }
-  return threats;
-}
-
 // A scene with its index built whatever the count (min_indexed 0), so that the tree answers even
 // for one threat.
 std::shared_ptr<Scenario> indexed_scene(std::size_t count, std::uint64_t seed) {
@@ -61,7 +39,7 @@ std::shared_ptr<Scenario> indexed_scene(std::size_t count, std::uint64_t seed) {
   s->target = Vec3(kSide - 10, kSide - 10, 200);
   s->altitude.min = 0;
   s->altitude.max = 400;
-  s->threats = random_threats(count, rng);
+  s->threats = test::random_threats(count, kSide, rng);
   build_derived(*s);
   s->threat_index = std::make_shared<const ThreatIndex>(s->zones, 0);
   return s;
