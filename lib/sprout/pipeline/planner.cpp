@@ -43,6 +43,25 @@ Candidate straight_line_candidate(const Problem& problem) {
   return c;
 }
 
+// Runs an optional stage (the shortcut, the polish) into `stage`: bad input stops the plan, any
+// other failure (e.g. a user's cost term that throws) marks the stage failed, says that `kept`
+// stands instead, and the plan goes on; its time is recorded either way.
+template <typename Run, typename Undo>
+void run_optional_stage(StageOutcome& stage, const char* what, const char* kept, Run run,
+                        Undo undo) {
+  const auto started = std::chrono::steady_clock::now();
+  try {
+    run();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    undo();
+    stage.status = "failed";
+    stage.message = std::string("the ") + what + " failed; " + kept + " stands: " + e.what();
+  }
+  stage.seconds = seconds_since(started);
+}
+
 // The waypoint polish of the best refined path (waypoint_polish.hpp), within what is left of
 // the time limit; a polished path that ranks lower than another candidate cannot happen (it only
 // gets cheaper), but the candidates are re-ranked all the same.
@@ -59,26 +78,20 @@ void polish_best(const Problem& problem, const PlanRequest& request,
       return;
     }
   }
-  const auto polish_started = std::chrono::steady_clock::now();
-  try {
-    out.polish = polish_waypoints(problem, out.candidates.front(), evaluations, seconds,
-                                  request.threads, request.control);
-    if (!out.polish->skipped.empty()) {
-      out.polish_stage.status = "skipped";
-      out.polish_stage.message = out.polish->skipped;
-    } else if (out.polish->moves > 0) {
-      out.candidates.front() = out.polish->candidate;
-      rank_candidates(out.candidates);
-    }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // e.g. a user's cost term that throws
-    out.polish.reset();
-    out.polish_stage.status = "failed";
-    out.polish_stage.message =
-        std::string("the polish failed; the refined path stands: ") + e.what();
-  }
-  out.polish_stage.seconds = seconds_since(polish_started);
+  run_optional_stage(
+      out.polish_stage, "polish", "the refined path",
+      [&] {
+        out.polish = polish_waypoints(problem, out.candidates.front(), evaluations, seconds,
+                                      request.threads, request.control);
+        if (!out.polish->skipped.empty()) {
+          out.polish_stage.status = "skipped";
+          out.polish_stage.message = out.polish->skipped;
+        } else if (out.polish->moves > 0) {
+          out.candidates.front() = out.polish->candidate;
+          rank_candidates(out.candidates);
+        }
+      },
+      [&] { out.polish.reset(); });
 }
 
 }  // namespace
@@ -176,21 +189,15 @@ PlanResult plan_path(const Problem& problem, const Seeder& seeder, const Refiner
         const std::size_t rounds = (n + shortcut_threads - 1) / shortcut_threads;
         const double each = request.time_limit > 0 ? 0.1 * left / static_cast<double>(rounds) : 0;
         report_stage(request.control, "shortcut", 0, n, out.candidates.front().evaluation.total);
-        const auto shortcut_started = std::chrono::steady_clock::now();
-        try {
-          out.shortcut = shortcut_candidates(problem, out.candidates, shortcut_evaluations, each,
-                                             request.threads, request.control);
-          out.candidates = out.shortcut->candidates;
-          rank_candidates(out.candidates);
-        } catch (const InputError&) {
-          throw;
-        } catch (const std::exception& e) {  // e.g. a user's cost term that throws
-          out.shortcut.reset();
-          out.shortcut_stage.status = "failed";
-          out.shortcut_stage.message =
-              std::string("the shortcut failed; the seeds stand: ") + e.what();
-        }
-        out.shortcut_stage.seconds = seconds_since(shortcut_started);
+        run_optional_stage(
+            out.shortcut_stage, "shortcut", "the seeds",
+            [&] {
+              out.shortcut = shortcut_candidates(problem, out.candidates, shortcut_evaluations,
+                                                 each, request.threads, request.control);
+              out.candidates = out.shortcut->candidates;
+              rank_candidates(out.candidates);
+            },
+            [&] { out.shortcut.reset(); });
         if (request.time_limit > 0) left = std::max(left - out.shortcut_stage.seconds, 1e-3);
       }
       if (request.time_limit > 0) {
