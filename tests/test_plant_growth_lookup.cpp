@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -191,5 +192,60 @@ TEST_CASE("plant growth: a sphere that shadows nearly every cube leaves the othe
     }
     if (radius > 45) CHECK(shadowed == field.size());
     if (radius < 45) CHECK(shadowed < field.size());
+  }
+}
+
+TEST_CASE("plant growth: a cylinder that shadows nearly every cube leaves the others lit") {
+  // The same geometry in plan view: a cylinder on the line from the bud to the target, a tenth of
+  // the way. Of radius 46 it shadows every cube when its z band holds every line of sight (no
+  // limits, or limits around them). In plan view the cubes lie at most 45 m beside the line (the
+  // lattice's centres are half a bond off the bud's), so of radius 40 it leaves the outer ones
+  // lit. A band that clips the lines (its top within the cubes' heights) must be left to the exact
+  // test, cube by cube.
+  struct Band {
+    double z_min, z_max;
+  };
+  const double endless = std::numeric_limits<double>::infinity();
+  for (const double radius : {40.0, 46.0}) {
+    for (const Band band : {Band{-endless, endless}, Band{100, 300}, Band{100, 220}}) {
+      CAPTURE(radius);
+      CAPTURE(band.z_min);
+      CAPTURE(band.z_max);
+      auto s = lookup_scene(0, 1);
+      Threat t;
+      t.shape = ThreatShape::cylinder;
+      t.center = Vec3(600, 500, 200);
+      t.radius = radius;
+      t.z_min = band.z_min;
+      t.z_max = band.z_max;
+      s->threats = {t};
+      s->target = Vec3(1500, 500, 200);
+      build_derived(*s);
+      const ObstacleModel model(*s, false);
+      const plant_growth::CubeLattice lattice(50, 10);
+      plant_growth::LightField field(model, lattice, 0.5);
+      const Vec3 bud(500, 500, 200);
+      field.illuminate(bud);
+      std::vector<std::size_t> lazy;
+      for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
+      field.complete();
+      std::size_t shadowed = 0;
+      std::vector<double> plain(field.size());
+      for (std::size_t c = 0; c < field.size(); ++c) {
+        plain[c] = lookup_plain_light(model, bud, field.centre(c), 0.5, false);
+        CHECK(field.light(c) == plain[c]);
+        shadowed += model.occludes(0, field.centre(c), s->target) ? 1 : 0;
+      }
+      std::vector<std::size_t> order(field.size());
+      std::iota(order.begin(), order.end(), std::size_t{0});
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return plain[a] > plain[b]; });
+      std::erase_if(order, [&](std::size_t c) { return !(plain[c] > 0); });
+      order.resize(std::min(order.size(), plant_growth::LightField::kBrightest));
+      CHECK(lazy == order);
+      const bool holds_every_line = band.z_max > 260;  // cubes reach 250 m, the target 200 m
+      if (radius > 45 && holds_every_line) CHECK(shadowed == field.size());
+      if (radius < 45 || !holds_every_line) CHECK(shadowed < field.size());
+    }
   }
 }

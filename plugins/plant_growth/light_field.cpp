@@ -18,18 +18,26 @@ constexpr double kMinSquaredDistance = 1e-12;
 // (10 m) is of its d (50 m).
 constexpr double kCubesAcross = 5;
 
-// Whether the sphere `zone`, solid out to r, blocks the line of sight to the target t of every
-// cube centre within d of the bud b. The line from a cube x = b + o (|o| <= d) to t passes, at
-// the parameter s where the line b -> t comes nearest the centre, within (1 - s) |o| of that
-// point: so when that nearest distance plus (1 - s) d stays below r, with room for round-off, the
-// exact test (ObstacleModel::occludes) finds every cube shadowed, and need not be asked per cube.
+// Whether `zone`, solid out to r, blocks the line of sight to the target t of every cube centre
+// within d of the bud b. The line from a cube x = b + o (|o| <= d) to t passes, at the parameter s
+// where the line b -> t comes nearest the centre, within (1 - s) |o| of that point: so when that
+// nearest distance plus (1 - s) d stays below r, with room for round-off, the exact test
+// (ObstacleModel::occludes) finds every cube shadowed, and need not be asked per cube.
+// A cylinder's exact test first clips each line to [z_min, z_max], then measures in plan view:
+// when every cube and the target lie inside that band, nothing is clipped, and the same bound
+// holds for the lines' plan views (|o| in plan view is at most |o|).
 bool shadows_every_cube(const ThreatZone& zone, double r, const Vec3& b, const Vec3& t, double d) {
-  if (zone.shape != ThreatShape::sphere) return false;  // a cylinder's test clips the line by z
-  const Vec3 g = t - b, w = zone.center - b;
+  Vec3 g = t - b, w = zone.center - b;
+  const double room = 1e-6 + 1e-9 * (g.norm() + d + r + w.norm());
+  if (zone.shape == ThreatShape::cylinder) {
+    const double low = std::min(b.z() - d, t.z()), high = std::max(b.z() + d, t.z());
+    if (!(zone.z_min + room <= low && high + room <= zone.z_max)) return false;
+    g.z() = 0;
+    w.z() = 0;
+  }
   const double gg = g.squaredNorm();
   const double s = gg > 0 ? std::clamp(w.dot(g) / gg, 0.0, 1.0) : 0.0;
   const double reach = (w - s * g).norm() + (1 - s) * d;
-  const double room = 1e-6 + 1e-9 * (std::sqrt(gg) + d + r + w.norm());
   return reach + room <= r;
 }
 
