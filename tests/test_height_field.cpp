@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sprout/scenario/height_field.hpp"
@@ -221,5 +222,39 @@ TEST_CASE("height field: max_height_in bounds the interpolant over any rectangle
     CAPTURE(trial);
     CHECK(bound >= highest);
     CHECK(bound <= f.max_height());
+  }
+}
+
+TEST_CASE("height field: a point's block maximum is the highest node of its block's cells") {
+  // Grids whose sides do and do not fill whole blocks (HeightField::kBlock cells a side), and
+  // the smallest one: the maximum max_height_in gives for a point is that of every node of every
+  // cell in the point's block, nodes on the block's edges included, and of no other node.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> uh(-5, 100);
+  const std::size_t block = sprout::HeightField::kBlock;
+  for (const auto& [rows, cols] :
+       {std::pair<std::size_t, std::size_t>{2, 2}, {9, 9}, {17, 10}, {20, 33}, {2, 40}}) {
+    CAPTURE(rows);
+    CAPTURE(cols);
+    std::vector<float> heights(rows * cols);
+    for (float& h : heights) h = uh(rng);
+    const sprout::HeightField f(rows, cols, 2.0, 10, 20, heights);
+    for (std::size_t r = 0; r + 1 < rows; ++r) {
+      for (std::size_t c = 0; c + 1 < cols; ++c) {
+        // The middle of cell (r, c), and the highest node of the cells of its block.
+        const double x = 10 + 2.0 * (static_cast<double>(c) + 0.5);
+        const double y = 20 + 2.0 * (static_cast<double>(r) + 0.5);
+        const std::size_t r0 = r / block * block, c0 = c / block * block;
+        float highest = 0;
+        for (std::size_t i = r0; i <= std::min(r0 + block, rows - 1); ++i) {
+          for (std::size_t j = c0; j <= std::min(c0 + block, cols - 1); ++j) {
+            highest = std::max(highest, std::max(heights[i * cols + j], 0.0f));
+          }
+        }
+        CAPTURE(r);
+        CAPTURE(c);
+        CHECK(f.max_height_in(x, x, y, y) == highest);
+      }
+    }
   }
 }

@@ -85,19 +85,28 @@ HeightField::HeightField(std::size_t rows, std::size_t cols, double cell_size, d
   block_rows_ = (rows_ - 2) / kBlock + 1;  // cells are 0..rows-2
   block_cols_ = (cols_ - 2) / kBlock + 1;
   block_max_.assign(block_rows_ * block_cols_, 0.0f);
+  // A node on a block edge belongs to the cells on both sides of it: node i's blocks are those of
+  // cells i - 1 and i, clipped to the grid's blocks. Worked out once per column and per row, not
+  // per node: four integer divisions per node were most of a large DEM's set-up.
+  auto first_block = [](std::size_t i, std::size_t blocks) {
+    return i == 0 ? 0 : std::min((i - 1) / kBlock, blocks - 1);
+  };
+  auto last_block = [](std::size_t i, std::size_t blocks) {
+    return std::min(i / kBlock, blocks - 1);
+  };
+  std::vector<std::size_t> bc_lo(cols_), bc_hi(cols_);
+  for (std::size_t c = 0; c < cols_; ++c) {
+    bc_lo[c] = first_block(c, block_cols_);
+    bc_hi[c] = last_block(c, block_cols_);
+  }
   for (std::size_t r = 0; r < rows_; ++r) {
-    for (std::size_t c = 0; c < cols_; ++c) {
-      // A node on a block edge belongs to the cells on both sides of it.
-      const std::size_t br_lo = r == 0 ? 0 : std::min((r - 1) / kBlock, block_rows_ - 1);
-      const std::size_t br_hi = std::min(r / kBlock, block_rows_ - 1);
-      const std::size_t bc_lo = c == 0 ? 0 : std::min((c - 1) / kBlock, block_cols_ - 1);
-      const std::size_t bc_hi = std::min(c / kBlock, block_cols_ - 1);
-      const float h = heights_[r * cols_ + c];
-      for (std::size_t br = br_lo; br <= br_hi; ++br) {
-        for (std::size_t bc = bc_lo; bc <= bc_hi; ++bc) {
-          float& m = block_max_[br * block_cols_ + bc];
-          m = std::max(m, h);
-        }
+    const std::size_t br_lo = first_block(r, block_rows_), br_hi = last_block(r, block_rows_);
+    const float* row = heights_.data() + r * cols_;
+    for (std::size_t br = br_lo; br <= br_hi; ++br) {
+      float* maxima = block_max_.data() + br * block_cols_;
+      for (std::size_t c = 0; c < cols_; ++c) {
+        maxima[bc_lo[c]] = std::max(maxima[bc_lo[c]], row[c]);
+        maxima[bc_hi[c]] = std::max(maxima[bc_hi[c]], row[c]);
       }
     }
   }

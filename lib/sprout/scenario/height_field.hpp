@@ -37,13 +37,15 @@ class HeightField {
   // Height of grid node (r, c) as stored.
   double at(std::size_t r, std::size_t c) const { return heights_[r * cols_ + c]; }
 
+  // max_height_in reads the highest node of each block of kBlock x kBlock cells (nodes on the
+  // block's edges included).
+  static constexpr std::size_t kBlock = 8;
+
  private:
   std::size_t rows_, cols_;
   double cell_, x0_, y0_;
   std::vector<float> heights_;
   double min_h_ = 0, max_h_ = 0;
-  // Highest node of each block of kBlock x kBlock cells (nodes on the block's edges included).
-  static constexpr std::size_t kBlock = 8;
   std::size_t block_rows_ = 0, block_cols_ = 0;
   std::vector<float> block_max_;
 };
