@@ -16,6 +16,8 @@ TEST_CASE("plan cli: the built-in scenario gives a feasible path and a complete 
   CHECK(r.code == 0);
   CHECK(r.out.empty());  // the result went to the file
   CHECK(contains(r.err, "mspgpp + nlopt:LD_SLSQP on 'paper' (seed 3): feasible"));
+  CHECK(contains(r.err, "; refined from the candidate of iteration "));
+  CHECK_FALSE(contains(r.err, "polished"));  // 12 control points for 100 waypoints: no polish
   const json j = parse_json(read_text(dir.file("result.json")));
   CHECK(j.at("status") == "feasible");
   CHECK(j.at("feasible") == true);

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cli_runner.hpp"
 
@@ -55,7 +56,8 @@ TEST_CASE("spso plugin: planned on SPSO's cost, the path is feasible and scored 
   CHECK(j.at("cost").at("total") == j.at("cost").at("spso"));
   CHECK(contains(r.err, "Z = "));
   CHECK(contains(r.err, "(spso "));
-  CHECK_FALSE(contains(r.err, "length"));  // weight 0: not in the summary
+  CHECK_FALSE(contains(r.err, "length"));      // weight 0: not in the summary
+  CHECK(contains(r.err, "polished from Z "));  // 12 control points for 12 waypoints: it runs
 }
 
 TEST_CASE("spso plugin: the polish lowers F below SPSO's own best of seed 1, refined within 10 %") {
@@ -82,4 +84,9 @@ TEST_CASE("spso plugin: the polish lowers F below SPSO's own best of seed 1, ref
   CHECK(j.at("cost").at("total") == polish.at("cost"));
   CHECK(j.at("cost").at("total").get<double>() < 4691.969896);  // SPSO's best of its seed 1
   CHECK(j.at("timing_ms").contains("polish"));
+  // The summary line says what the polish did, so that the refiner is not credited with it.
+  char polished[64];
+  std::snprintf(polished, sizeof polished, "polished from Z %.2f",
+                polish.at("before").get<double>());
+  CHECK(contains(r.err, polished));
 }

@@ -1,6 +1,7 @@
 #include "sprout/report/plan_report.hpp"
 
 #include <cstdio>
+#include <cstring>
 
 namespace sprout {
 
@@ -77,6 +78,13 @@ std::string plan_summary_text(const PlanResult& r, const PlanLabels& labels) {
                     "best seed Z %.2f; refined from the candidate of iteration %zu of %zu",
                     r.seeding.candidates.front().evaluation.total, best.iteration,
                     r.seeding.iterations);
+      // The polish moves the refined path itself: without it the line would credit the
+      // refiner with Z it did not reach.
+      if (r.polish && r.polish->skipped.empty() && r.polish->moves > 0) {
+        const std::size_t used = std::strlen(origin);
+        std::snprintf(origin + used, sizeof origin - used, "; polished from Z %.2f (%zu move(s))",
+                      r.polish->before, r.polish->moves);
+      }
     }
     // The route names every threat: on a long list the result JSON holds it.
     const std::string route = best.route.empty()        ? "(no threats)"
