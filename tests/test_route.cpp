@@ -1,8 +1,12 @@
 // Routes (route.hpp, docs/routes.md): how a path passes each threat, on hand-made paths.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "path_fixtures.hpp"
 #include "scenario_fixtures.hpp"
+#include "sprout/base/rng.hpp"
 #include "sprout/path/bspline.hpp"
 #include "sprout/path/route.hpp"
 
@@ -84,4 +88,58 @@ TEST_CASE("route: the paper's corridors are different routes") {
   Waypoints between = {s.start, {250, 330, 200}, {440, 410, 280}, {640, 560, 260}, s.target};
   CHECK(route_of(s, BSplineBasis(between.size(), 3, 100).evaluate(between))[0] == 'R');
   CHECK(route_of(s, BSplineBasis(between.size(), 3, 100).evaluate(between))[1] == 'L');
+}
+
+namespace {
+
+// The route's side by its definition, the sum of the angles each segment sweeps around the
+// threat's axis (docs/routes.md), as a plain loop: what route_of's crossing count must agree with.
+char side_by_angle_sum(const Waypoints& path, const Vec3& centre) {
+  double winding = 0;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    const Vec2 a = (path[j] - centre).head<2>(), b = (path[j + 1] - centre).head<2>();
+    winding += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  }
+  if (std::fabs(winding) < 1e-6) return '-';
+  return winding > 0 ? 'R' : 'L';
+}
+
+}  // namespace
+
+TEST_CASE("route: the side counted by crossings is the side of the summed angles") {
+  // Random tracks that loop, zigzag and double back over the small scenario's box, and threats of
+  // a tiny footprint anywhere on it: on the start-target line and its extensions, near the
+  // tracks, inside their loops.
+  Rng rng(41);
+  for (int trial = 0; trial < 300; ++trial) {
+    CAPTURE(trial);
+    Waypoints path{{-20, 3, 50}};
+    const std::size_t bends = 2 + rng.index(12);
+    for (std::size_t i = 0; i < bends; ++i) {
+      path.push_back({rng.uniform(-90, 90), rng.uniform(-90, 90), 50});
+    }
+    path.push_back({20, 3, 50});
+    nlohmann::json threats = nlohmann::json::array();
+    std::vector<Vec3> centres;
+    for (int k = 0; k < 20; ++k) {
+      Vec3 c(rng.uniform(-95, 95), rng.uniform(-95, 95), 50);
+      if (k % 5 == 0) c.y() = 3;  // on the start-target line or its extensions
+      // Not on the start or the target, which the scenario refuses.
+      if ((c - path.front()).norm() < 1 || (c - path.back()).norm() < 1) c.x() += 3;
+      centres.push_back(c);
+      threats.push_back({{"center", {c.x(), c.y(), c.z()}},
+                         {"radius", 0.01},
+                         {"hard_radius", 0.01},
+                         {"danger_radius", 0.02}});
+    }
+    const Scenario s = test::small_scenario(threats);
+    const std::string route = route_of(s, path);
+    REQUIRE(route.size() == centres.size());
+    for (std::size_t k = 0; k < centres.size(); ++k) {
+      CAPTURE(k);
+      const char symbol = route[k];
+      if (symbol == 'O' || symbol == 'U') continue;  // the track crosses its footprint
+      CHECK(symbol == side_by_angle_sum(path, centres[k]));
+    }
+  }
 }

@@ -41,20 +41,45 @@ struct PlanBox {
   }
 };
 
+// The winding number around c of the closed loop through the path's waypoints (the last back to
+// the first), by signed crossings of the ray from c along +x; counter-clockwise loops count
+// positive. Exact when no edge comes near c: the side tests' cross products are then far from 0.
+int winding_number(const Waypoints& path, const Vec2& c) {
+  int loops = 0;
+  const std::size_t n = path.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec2 a = path[j].head<2>() - c, b = path[(j + 1) % n].head<2>() - c;
+    if (a.y() <= 0) {
+      if (b.y() > 0 && cross(b - a, -a) > 0) ++loops;  // upward, c on its left
+    } else if (b.y() <= 0 && cross(b - a, -a) < 0) {
+      --loops;  // downward, c on its right
+    }
+  }
+  return loops;
+}
+
+// The plan-view distance from the origin to the segment a -> b (both relative to it).
+double plan_distance(const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0 ? std::clamp(-a.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + t * d).norm();
+}
+
 char symbol_for(const ThreatZone& zone, const Waypoints& path, const PlanBox& box) {
   const Vec2 c = zone.center.head<2>();
   const double footprint = zone.radii.hard;
+  const Vec2 first = path.front().head<2>() - c, last = path.back().head<2>() - c;
+  const double line = turn(first, last);
   if (!box.near(c, footprint)) {
     // The closed loop "path, then the straight line back" lies inside the box and cannot wind
     // around a point outside it: the path winds exactly as the straight line does.
-    return side(turn(path.front().head<2>() - c, path.back().head<2>() - c));
+    return side(line);
   }
-  double winding = 0;
   double closest = std::numeric_limits<double>::infinity();
   double z_at_closest = 0;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const Vec2 a = path[j].head<2>() - c, b = path[j + 1].head<2>() - c;
-    winding += turn(a, b);
     const Vec2 d = b - a;
     const double dd = d.squaredNorm();
     const double t = dd > 0 ? std::clamp(-a.dot(d) / dd, 0.0, 1.0) : 0.0;
@@ -65,6 +90,22 @@ char symbol_for(const ThreatZone& zone, const Waypoints& path, const PlanBox& bo
     }
   }
   if (closest < footprint) return vertical(zone, z_at_closest);
+  // The path's winding angle is the sum of the angles its segments sweep around c; with the
+  // straight line back it closes a loop of winding 2 pi k, so it is 2 pi k + `line`. Counting k
+  // by crossings spares an arctangent per segment. The sum decides where the two could differ:
+  // c within the footprint of the line back (the crossings' side tests grow uncertain there, and
+  // `line` nears +-pi), or `line` at the edge of kNoSide.
+  const bool settled =
+      plan_distance(last, first) >= footprint && std::fabs(std::fabs(line) - kNoSide) > 1e-9;
+  if (settled) {
+    const int loops = winding_number(path, c);
+    if (loops != 0) return loops > 0 ? 'R' : 'L';  // |2 pi k + line| >= pi: k decides
+    return side(line);
+  }
+  double winding = 0;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    winding += turn(path[j].head<2>() - c, path[j + 1].head<2>() - c);
+  }
   return side(winding);
 }
 
