@@ -150,8 +150,7 @@ Evaluation Objective::evaluate(const Waypoints& path) const {
 
 double Objective::total(const Waypoints& path) const {
   require_path(path);
-  if (!assess_safety(*scenario_, path, /*with_messages=*/false).feasible)
-    return std::numeric_limits<double>::infinity();
+  if (!path_feasible(*scenario_, path)) return std::numeric_limits<double>::infinity();
   std::string fault;
   const std::vector<double> values = term_values(path, &fault);
   double z = 0;
