@@ -57,7 +57,12 @@ OptionTable<NloptRefinerOptions> options_for(const Algorithm& a) {
   t.real("xtol_rel", &O::xtol_rel, 0, 1,
          "stop when a step changes every coordinate by less than this, relative")
       .real("ftol_rel", &O::ftol_rel, 0, 1,
-            "stop when a step changes the surrogate by less than this, relative");
+            "stop when a step changes the surrogate by less than this, relative")
+      .integer("stall_iterations", &O::stall_iterations, 0, 1000000,
+               "stop when the best feasible surrogate has not improved by stall_tol_rel in this "
+               "many objective calls (0: never)")
+      .real("stall_tol_rel", &O::stall_tol_rel, 0, 1,
+            "relative improvement of the best feasible surrogate that the stall rule counts");
   if (a.constrained) {
     t.real("margin", &O::margin, 0, 100,
            "extra clearance the constraints demand from threats and terrain, m")
@@ -95,6 +100,7 @@ class NloptRefiner final : public Refiner {
     settings_.algorithm = algorithm.name;
     settings_.xtol_rel = o.xtol_rel;
     settings_.ftol_rel = o.ftol_rel;
+    settings_.stall = {o.stall_iterations, o.stall_tol_rel};
     if (algorithm.constrained) {
       constraint_options_.margin = o.margin;
       constraint_options_.threat_activation = o.threat_activation;

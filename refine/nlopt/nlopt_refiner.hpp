@@ -27,6 +27,10 @@ namespace sprout {
 struct NloptRefinerOptions {
   double xtol_rel = 1e-6;  // stop on a relative step in every coordinate below this
   double ftol_rel = 1e-9;  // stop on a relative change of the surrogate below this
+  // The stall rule (stall_watch.hpp): stop once the best feasible surrogate value has not fallen
+  // by more than stall_tol_rel (relative) within stall_iterations objective calls; 0: never.
+  std::size_t stall_iterations = 0;
+  double stall_tol_rel = 1e-4;
   // Constrained algorithms. 0.5 m over the hard radii and the terrain clearance, so that a path
   // meeting the continuous constraints also passes the exact model's node checks.
   double margin = 0.5;

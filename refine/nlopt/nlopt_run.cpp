@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <stdexcept>
+
+#include "nlopt/stall_watch.hpp"
 
 namespace sprout::nlopt_detail {
 namespace {
@@ -18,7 +21,7 @@ bool all_finite(const double* v, std::size_t count) {
 }
 
 // Why we stopped NLopt ourselves (NLopt then only says "forced stop").
-enum class OwnStop { none, max_calls, max_time, interrupted, non_finite, exception };
+enum class OwnStop { none, max_calls, max_time, interrupted, stalled, non_finite, exception };
 
 // What the callbacks share. Every callback catches everything: an exception that leaves a
 // callback reaches the caller of optimize() only as a bare "nlopt failure".
@@ -32,6 +35,8 @@ class CallbackState {
         max_calls_(settings.max_objective_calls),
         seconds_(settings.seconds),
         control_(settings.control),
+        constraint_tol_(settings.constraint_tol),
+        stall_(settings.stall),
         started_(Clock::now()) {}
 
   // HUGE_VAL on a stop, so that no algorithm takes the unevaluated point for its best.
@@ -50,6 +55,7 @@ class CallbackState {
         return HUGE_VAL;
       }
       remember_if_best_feasible(x, f);
+      watch_for_stall(x, f);
       return f;
     } catch (...) {
       caught("the objective");
@@ -69,6 +75,11 @@ class CallbackState {
       if (!all_finite(values, m) || (jacobian && !all_finite(jacobian, m * n))) {
         stop(OwnStop::non_finite, "a constraint is not finite (NaN or inf) at constraint call " +
                                       std::to_string(constraint_calls_));
+        return;
+      }
+      if (last_x_.size() == n && std::equal(x, x + n, last_x_.begin()) &&
+          std::all_of(values, values + m, [&](double g) { return g <= constraint_tol_; })) {
+        stall_.feasible(last_f_, objective_calls_);
       }
     } catch (...) {
       caught("the constraints");
@@ -127,7 +138,26 @@ class CallbackState {
       stop(OwnStop::max_calls, "the evaluation budget ran out");
       return true;
     }
+    if (stall_.stalled(objective_calls_)) {
+      char tolerance[32];
+      std::snprintf(tolerance, sizeof tolerance, "%g %%", 100 * stall_.rule().tolerance);
+      stop(OwnStop::stalled, std::string("the best feasible surrogate improved by less than ") +
+                                 tolerance + " in " + std::to_string(stall_.rule().iterations) +
+                                 " objective calls");
+      return true;
+    }
     return over_time();
+  }
+  // Without constraints every point counts as feasible; with them, the point's rows decide when
+  // they are evaluated (constraints()), so the value waits there with its point.
+  void watch_for_stall(const double* x, double f) {
+    if (stall_.rule().iterations == 0) return;
+    if (!constraints_ || rows_.empty()) {
+      stall_.feasible(f, objective_calls_);
+      return;
+    }
+    last_x_.assign(x, x + flat_.dimension());
+    last_f_ = f;
   }
   void stop(OwnStop why, std::string reason) {
     if (own_stop_ == OwnStop::none) {
@@ -192,6 +222,10 @@ class CallbackState {
   std::size_t max_calls_;
   double seconds_;
   const RunControl* control_;
+  double constraint_tol_;
+  StallWatch stall_;
+  std::vector<double> last_x_;  // the last objective call's point, and its value (stall rule)
+  double last_f_ = 0;
   Clock::time_point started_;
   std::size_t objective_calls_ = 0, constraint_calls_ = 0;
   OwnStop own_stop_ = OwnStop::none;
@@ -302,6 +336,10 @@ NloptOutcome run_nlopt(const NloptSettings& settings, NloptTask task) {
       break;
     case OwnStop::interrupted:
       out.status = "interrupted";
+      break;
+    case OwnStop::stalled:
+      out.status = "stalled";
+      out.note = state.reason();
       break;
     case OwnStop::non_finite:
     case OwnStop::exception:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "nlopt/nlopt_problem.hpp"
+#include "nlopt/stall_watch.hpp"
 #include "sprout/base/run_control.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
@@ -30,6 +31,8 @@ struct NloptSettings {
   // MMA/CCSAQ's tolerance on their inner dual problem; 0 leaves NLopt's 1e-14, which can take
   // seconds per iteration with a few hundred constraints.
   double dual_ftol_rel = 0;
+  // Ends the run ("stalled") once the best feasible surrogate value stops improving.
+  StallRule stall;
 };
 
 struct NloptTask {
@@ -44,7 +47,7 @@ struct NloptTask {
 
 struct NloptOutcome {
   // "success", "stopval", "ftol", "xtol", "maxeval", "maxtime", "roundoff_limited",
-  // "forced_stop" or "failure".
+  // "stalled" (the stall rule; `note` says how), "forced_stop" or "failure".
   std::string status;
   // Set when the objective or the constraints misbehaved (threw, returned NaN/inf): nothing the
   // run produced may be trusted, so the caller keeps the seed.
