@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "nlopt/nlopt_run.hpp"
+#include "nlopt/size_scaled_budget.hpp"
 #include "sprout/objective/flat_objective.hpp"
 #include "sprout/objective/path_constraints.hpp"
 
@@ -17,6 +18,7 @@ struct Algorithm {
   bool gradient;
   bool constrained;
   const char* description;
+  bool slsqp() const { return std::string_view(name) == "LD_SLSQP"; }
   bool ccsa() const {
     return std::string_view(name) == "LD_MMA" || std::string_view(name) == "LD_CCSAQ";
   }
@@ -81,6 +83,11 @@ OptionTable<NloptRefinerOptions> options_for(const Algorithm& a) {
     t.real("dual_ftol_rel", &O::dual_ftol_rel, 1e-16, 1e-2,
            "relative tolerance of the inner dual problem");
   }
+  if (a.slsqp()) {
+    t.integer("budget_variables", &O::budget_variables, 0, 100000,
+              "above this many variables the evaluation budget shrinks with the cube of their "
+              "count (0: never)");
+  }
   if (!a.gradient) {
     t.real("initial_step", &O::initial_step, 0.01, 1000,
            "first trial step of each control point coordinate, m");
@@ -111,6 +118,7 @@ class NloptRefiner final : public Refiner {
     }
     if (algorithm.ccsa()) settings_.dual_ftol_rel = o.dual_ftol_rel;
     if (!algorithm.gradient) settings_.initial_step = o.initial_step;
+    if (algorithm.slsqp()) budget_variables_ = o.budget_variables;
   }
 
   // Everything it touches is its own (the NLopt object, the flat objective, the constraints),
@@ -135,7 +143,9 @@ class NloptRefiner final : public Refiner {
         task.rows = nlopt_detail::nlopt_constraint_rows(*constraints, task.bounds);
       }
       nlopt_detail::NloptSettings settings = settings_;
-      settings.max_objective_calls = objective_call_cap(budget);
+      const std::size_t cap = objective_call_cap(budget);
+      settings.max_objective_calls =
+          nlopt_detail::size_scaled_calls(cap, flat.dimension(), budget_variables_);
       settings.seconds = budget.seconds;
       settings.control = budget.control;
       const nlopt_detail::NloptOutcome out = nlopt_detail::run_nlopt(settings, std::move(task));
@@ -146,6 +156,12 @@ class NloptRefiner final : public Refiner {
         return proposal;
       }
       proposal.message = out.note;
+      if (out.status == "maxeval" && settings.max_objective_calls < cap) {
+        proposal.message = "the evaluation budget, " +
+                           std::to_string(settings.max_objective_calls) + " calls for " +
+                           std::to_string(flat.dimension()) + " variables (budget_variables " +
+                           std::to_string(budget_variables_) + "), is spent";
+      }
       // NLopt's final point first, then the best feasible point it visited: SLSQP may end on a
       // worse or an infeasible point, a penalty method just inside a threat.
       proposal.points.push_back({flat.control_points(out.final_x.data()), "NLopt's final point"});
@@ -165,6 +181,7 @@ class NloptRefiner final : public Refiner {
   const Algorithm& algorithm_;
   nlopt_detail::NloptSettings settings_;
   ConstraintOptions constraint_options_;
+  std::size_t budget_variables_ = 0;  // SLSQP's only (size_scaled_budget.hpp)
 };
 
 }  // namespace

@@ -47,12 +47,17 @@ struct NloptRefinerOptions {
   // Derivative-free algorithms. NLopt's default first step spans a quarter of the box: far outside
   // the seed's corridor.
   double initial_step = 10;  // m
+  // SLSQP. Above this many variables the objective-call budget shrinks with the cube of the
+  // variable count (size_scaled_budget.hpp): 120 variables are a 42-point candidate, so every
+  // 12- to 24-point candidate keeps the whole budget. 0: the same budget for every size.
+  std::size_t budget_variables = 120;
 };
 
 // The NLopt algorithms offered, by NLopt's name ("LD_SLSQP", ...), in registration order.
 std::vector<std::string> nlopt_algorithm_names();
-// The options of "nlopt:<algorithm>": the tolerances, those of the constraints for a constrained
-// algorithm, dual_ftol_rel for MMA and CCSAQ, initial_step for a derivative-free one. Throws
+// The options of "nlopt:<algorithm>": the tolerances and the stall rule, those of the constraints
+// for a constrained algorithm, dual_ftol_rel for MMA and CCSAQ, initial_step for a derivative-free
+// one, budget_variables for SLSQP. Throws
 // std::invalid_argument for an algorithm not offered.
 OptionTable<NloptRefinerOptions> nlopt_options(const std::string& algorithm);
 // The entry "nlopt:<algorithm>". Throws std::invalid_argument for an algorithm not offered.
