@@ -11,8 +11,9 @@
 // and the reason in the message.
 //
 // Budget (per candidate): `evaluations` and `iterations` both cap the objective calls (NLopt
-// exposes no iteration hook, so an "iteration" is an objective call); `seconds` is set as NLopt's
-// maxtime and also enforced by our own clock in every callback. A report's iterations and
+// exposes no iteration hook, so an "iteration" is an objective call), SLSQP's cut down for a
+// candidate of more than budget_variables variables (size_scaled_budget.hpp); `seconds` is set as
+// NLopt's maxtime and also enforced by our own clock in every callback. A report's iterations and
 // evaluations both count objective calls.
 #include <string>
 #include <vector>

@@ -1,12 +1,13 @@
 #pragma once
 // SLSQP's objective-call budget for a candidate of n variables. Each SLSQP iteration solves a dense
 // least-squares QP over all n variables and the constraint rows (which grow with the segments,
-// so with n): its cost grows about as n^3. Measured on the 20 km scaling map with 10 000
-// threats, a call took about 60 us at 30 variables (a 12-point candidate) and 25-60 ms at 282 (96
-// points), so the default 2000 calls that take a 12-point candidate 0.1 s take a 96-point one
-// minutes. The budget is therefore one of work: up to `reference` variables a candidate gets the
-// whole cap; above it, cap * (reference / n)^3 calls, which cost about what the cap costs at
-// `reference` variables (docs/refinement.md, *Budget per candidate*).
+// so with n): its cost grows about as n^3. Measured, a call took about 60 us for a 12-point
+// candidate (30 variables) on `paper` and 25-60 ms for a 96-point one (282 variables) on the 20 km
+// scaling map with 10 000 threats: the 2000 calls that take the first a tenth of a second took
+// the second about a minute. The budget is therefore one of work: up to `reference` variables a
+// candidate gets the whole cap; above it, cap * (reference / n)^3 calls, which cost about what the
+// cap costs at `reference` variables (docs/refinement.md, *SLSQP's budget and the candidate's
+// size*).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
