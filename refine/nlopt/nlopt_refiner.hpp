@@ -11,8 +11,9 @@
 // and the reason in the message.
 //
 // Budget (per candidate): `evaluations` and `iterations` both cap the objective calls (NLopt
-// exposes no iteration hook, so an "iteration" is an objective call); `seconds` is set as NLopt's
-// maxtime and also enforced by our own clock in every callback. A report's iterations and
+// exposes no iteration hook, so an "iteration" is an objective call), SLSQP's cut down for a
+// candidate of more than budget_variables variables (size_scaled_budget.hpp); `seconds` is set as
+// NLopt's maxtime and also enforced by our own clock in every callback. A report's iterations and
 // evaluations both count objective calls.
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ namespace sprout {
 struct NloptRefinerOptions {
   double xtol_rel = 1e-6;  // stop on a relative step in every coordinate below this
   double ftol_rel = 1e-9;  // stop on a relative change of the surrogate below this
+  // The stall rule (stall_watch.hpp): stop once the best feasible surrogate value has not fallen
+  // by more than stall_tol_rel (relative) within stall_iterations objective calls; 0: never.
+  std::size_t stall_iterations = 0;
+  double stall_tol_rel = 1e-4;
   // Constrained algorithms. 0.5 m over the hard radii and the terrain clearance, so that a path
   // meeting the continuous constraints also passes the exact model's node checks.
   double margin = 0.5;
@@ -43,12 +48,17 @@ struct NloptRefinerOptions {
   // Derivative-free algorithms. NLopt's default first step spans a quarter of the box: far outside
   // the seed's corridor.
   double initial_step = 10;  // m
+  // SLSQP. Above this many variables the objective-call budget shrinks with the cube of the
+  // variable count (size_scaled_budget.hpp): 120 variables are a 42-point candidate, so every
+  // 12- to 24-point candidate keeps the whole budget. 0: the same budget for every size.
+  std::size_t budget_variables = 120;
 };
 
 // The NLopt algorithms offered, by NLopt's name ("LD_SLSQP", ...), in registration order.
 std::vector<std::string> nlopt_algorithm_names();
-// The options of "nlopt:<algorithm>": the tolerances, those of the constraints for a constrained
-// algorithm, dual_ftol_rel for MMA and CCSAQ, initial_step for a derivative-free one. Throws
+// The options of "nlopt:<algorithm>": the tolerances and the stall rule, those of the constraints
+// for a constrained algorithm, dual_ftol_rel for MMA and CCSAQ, initial_step for a derivative-free
+// one, budget_variables for SLSQP. Throws
 // std::invalid_argument for an algorithm not offered.
 OptionTable<NloptRefinerOptions> nlopt_options(const std::string& algorithm);
 // The entry "nlopt:<algorithm>". Throws std::invalid_argument for an algorithm not offered.
