@@ -6,6 +6,7 @@
 #include <boost/geometry/geometries/segment.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/geometry/strategies/strategies.hpp>  // the segment-box test of along()
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <iterator>
 #include <numeric>
@@ -104,9 +105,10 @@ void ThreatIndex::near(const Vec3& a, const Vec3& b, double margin, std::vector<
     const Vec3 q = i + 1 >= pieces ? b : Vec3(a + t1 * (b - a));
     const IndexBox query({std::min(p.x(), q.x()) - m, std::min(p.y(), q.y()) - m},
                          {std::max(p.x(), q.x()) + m, std::max(p.y(), q.y()) + m});
-    for (auto it = tree_->tree.qbegin(bgi::intersects(query)); it != tree_->tree.qend(); ++it) {
-      out.push_back(it->second);
-    }
+    // query() rather than qbegin(): the query iterator is type-erased, a virtual call per step.
+    tree_->tree.query(bgi::intersects(query),
+                      boost::make_function_output_iterator(
+                          [&out](const IndexEntry& entry) { out.push_back(entry.second); }));
   }
   if (!ordered) return;
   // The tree's order is its own; callers sum in threat order, as the plain loop does.

@@ -1,0 +1,29 @@
+#pragma once
+// A caller's exact test applied to the threat index's unordered answer, so that only the threats
+// it keeps are sorted into threat order.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "sprout/scenario/threat_index.hpp"
+
+namespace sprout {
+
+// The threats of threats_near(s, a, b, margin) that keep(o) accepts, ascending, each once; returns
+// how many the unordered answer held (a threat perhaps twice: an upper bound of the distinct). The
+// test runs on the index's unordered answer, so that only the threats kept are sorted: at thousands
+// of threats most of the answer lies beyond the caller's exact test, and sorting all of it was a
+// large share of an evaluation.
+template <class Keep>
+std::size_t threats_near_kept(const Scenario& s, const Vec3& a, const Vec3& b, double margin,
+                              std::vector<std::size_t>& out, Keep&& keep) {
+  threats_near(s, a, b, margin, out, /*ordered=*/false);
+  const std::size_t answered = out.size();
+  out.erase(std::remove_if(out.begin(), out.end(), [&](std::size_t o) { return !keep(o); }),
+            out.end());
+  if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return answered;
+}
+
+}  // namespace sprout
