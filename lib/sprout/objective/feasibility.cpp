@@ -7,10 +7,11 @@
 #include <sstream>
 
 #include "sprout/base/constants.hpp"
+#include "sprout/objective/node_scan.hpp"
 #include "sprout/objective/standard_terms.hpp"
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/path/path_angles.hpp"
-#include "sprout/scenario/threat_index.hpp"
+#include "sprout/scenario/threats_near_kept.hpp"
 
 namespace sprout {
 namespace {
@@ -18,6 +19,12 @@ namespace {
 // Records one more offender of a kind, keeping the first one's place and the deepest depth.
 void note(std::vector<Violation>& list, ViolationKind kind, std::optional<std::size_t> threat,
           std::size_t index, const Vec3& where, double depth) {
+  // The nodes of one (segment, threat) pair are noted one after another: the last entry first.
+  if (!list.empty() && list.back().kind == kind && list.back().threat == threat) {
+    ++list.back().count;
+    list.back().worst = std::max(list.back().worst, depth);
+    return;
+  }
   for (auto& v : list) {
     if (v.kind == kind && v.threat == threat) {
       ++v.count;
@@ -86,26 +93,47 @@ constexpr double kFirstClearanceReach = 100;
 double check_threats(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
   double min_clearance = kInfinity;
   thread_local std::vector<std::size_t> near;
+  thread_local SegmentScan scan;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+    bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     double reach = min_clearance < kInfinity ? std::max(min_clearance, 0.0) : kFirstClearanceReach;
     for (bool first = true;; first = false) {
-      threats_near(s, path[j], path[j + 1], reach, near);
+      // Skip a pair that can neither collide nor lower the minimum: tested once on the index's
+      // answer with the minimum as it stands, then again as the minimum falls.
+      const auto bound_of = [&](std::size_t o) {
+        return segment_distance_lower_bound(s.zones[o], path[j], path[j + 1]) -
+               s.zones[o].radii.hard;
+      };
+      const auto useful = [&](double bound) { return !(bound > 0 && bound >= min_clearance); };
+      const std::size_t answered = threats_near_kept(
+          s, path[j], path[j + 1], reach, near, [&](std::size_t o) { return useful(bound_of(o)); });
       for (const std::size_t o : near) {
         const auto& zone = s.zones[o];
         const double hard = zone.radii.hard;
-        // Skip a pair that can neither collide nor lower the minimum.
-        const double bound = segment_distance_lower_bound(zone, path[j], path[j + 1]) - hard;
-        if (bound > 0 && bound >= min_clearance) continue;
-        for (std::size_t k = 0; k <= seg.m; ++k) {
-          const Vec3 d = seg.node(k);
-          double l = 0;
-          if (!zone.distance(d, l)) continue;
+        if (!useful(bound_of(o))) continue;
+        if (!scanned) scan.reset(seg);
+        scanned = true;
+        // The minimum is the same whichever node comes first: the one nearest the zone, measured
+        // first, bounds it, and only nodes within hard + that bound can lower it or collide
+        // (l <= R_hard, eq. 7); those are visited in node order, so the notes are the same too.
+        min_clearance =
+            std::min(min_clearance, scan.distance(zone, nearest_node(zone, seg)) - hard);
+        const NodeRange range = nodes_within(zone, seg, hard + std::max(min_clearance, 0.0));
+        scan.for_each_distance(zone, range, [&](std::size_t k, double l) {
           min_clearance = std::min(min_clearance, l - hard);
-          if (first && l <= hard) note(out, ViolationKind::threat_collision, o, j, d, hard - l);
-        }
+          if (first && l <= hard) {
+            note(out, ViolationKind::threat_collision, o, j, scan.node(k), hard - l);
+          }
+        });
       }
-      if (min_clearance <= reach || near.size() == s.zones.size()) break;
+      if (min_clearance <= reach) break;
+      // Every threat in? The unordered answer may count one twice: ask again in order (rare:
+      // only while no clearance is known).
+      if (answered >= s.zones.size()) {
+        threats_near(s, path[j], path[j + 1], reach, near);
+        if (near.size() == s.zones.size()) break;
+      }
       reach *= 4;
     }
   }

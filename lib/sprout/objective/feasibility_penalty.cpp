@@ -2,8 +2,9 @@
 
 #include <algorithm>
 
+#include "sprout/objective/node_scan.hpp"
 #include "sprout/path/check_nodes.hpp"
-#include "sprout/scenario/threat_index.hpp"
+#include "sprout/scenario/threats_near_kept.hpp"
 
 namespace sprout {
 namespace {
@@ -82,23 +83,32 @@ double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* 
   double total = waypoint_penalty(s, path, grad);
   const double r_u = s.uav.safe_radius;
   thread_local std::vector<std::size_t> near;
+  thread_local SegmentScan scan;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
     SegmentPenalty segment(seg);
-    threats_near(s, path[j], path[j + 1], 0.0, near);  // l < R_hard only, in threat order
+    bool scanned = false;  // the segment's nodes computed (once, for all its zones)
+    // l < R_hard only, in threat order
+    threats_near_kept(s, path[j], path[j + 1], 0.0, near, [&](std::size_t o) {
+      return !(segment_distance_lower_bound(s.zones[o], path[j], path[j + 1]) >=
+               s.zones[o].radii.hard);
+    });
     for (const std::size_t o : near) {
       const ThreatZone& zone = s.zones[o];
       const double hard = zone.radii.hard;
-      if (segment_distance_lower_bound(zone, path[j], path[j + 1]) >= hard) continue;
-      for (std::size_t k = 0; k <= seg.m; ++k) {
-        const Vec3 d = seg.node(k);
-        double l = 0;
-        if (!zone.distance(d, l) || l >= hard) continue;
+      // Nodes outside the range have l > R_hard (node_scan.hpp), unmeasured ones l = +inf.
+      const NodeRange range = nodes_within(zone, seg, hard);
+      if (range.empty()) continue;
+      if (!scanned) scan.reset(seg);
+      scanned = true;
+      scan.for_each_distance(zone, range, [&](std::size_t k, double l) {
+        if (l >= hard) return;
+        const Vec3 d = scan.node(k);
         Vec3 away = d - zone.center;  // depth = hard - l, d(l)/d(node) = away / l
         if (zone.shape == ThreatShape::cylinder) away.z() = 0;
         const Vec3 ddepth = l > 0 ? Vec3(-away / l) : Vec3::Zero();
         segment.add(k, hard - l, ddepth, grad != nullptr);
-      }
+      });
     }
     const Vec3 &a = path[j], &b = path[j + 1];
     const bool may_touch_ground =
