@@ -1,6 +1,7 @@
 #include "sprout/path/clearance_push.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -32,18 +33,46 @@ double push_out(const Scenario& scenario, const std::vector<std::size_t>& order,
   return moved;
 }
 
+// Whether zone o may push a point that starts at `start` and has moved at most kPushReach: its
+// hard radius + margin reaches within kPushReach of start horizontally (every l a zone measures,
+// a sphere's 3-D one too, is at least the horizontal one), with a pad far beyond round-off.
+bool may_push(const ThreatZone& zone, const Vec3& start, double margin) {
+  const double dx = start.x() - zone.center.x(), dy = start.y() - zone.center.y();
+  const double r = zone.radii.hard + margin + kPushReach;
+  const double wide = r +
+                      1e-9 * (std::fabs(r) + std::fabs(start.x()) + std::fabs(start.y()) +
+                              std::fabs(zone.center.x()) + std::fabs(zone.center.y())) +
+                      1e-6;
+  return !(dx * dx + dy * dy >= wide * wide);  // NaN: kept
+}
+
 }  // namespace
 
 // Each push moves the point, so a later zone may reach it where it now is: the zones near its
 // start widened by kPushReach (threat_index.hpp) hold every push as long as the pushes carry it
-// less far than that; a point pushed farther is pushed again against every zone.
+// less far than that; a point pushed farther is pushed again against every zone. Of the zones the
+// index gives, only those that may_push() are kept, and only they are sorted into the scenario's
+// order (when the index answered; without it, every zone in order): while the point has moved at
+// most kPushReach the others cannot push it, and once it has moved farther it is pushed again
+// against every zone anyway, so the points are the same.
 Waypoints push_clear(const Scenario& scenario, Waypoints points, double margin) {
   thread_local std::vector<std::size_t> near, every;
   for (std::size_t i = 1; i + 1 < points.size(); ++i) {
     Vec3& p = points[i];
     const Vec3 start = p;
-    threats_near(scenario, start, start, std::max(margin, 0.0) + kPushReach, near);
-    if (push_out(scenario, near, margin, p) > kPushReach && near.size() < scenario.zones.size()) {
+    threats_near(scenario, start, start, std::max(margin, 0.0) + kPushReach, near,
+                 /*ordered=*/false);
+    // Every zone (no index): no second pass, so a far zone may push a point that went far.
+    const bool partial = near.size() < scenario.zones.size();
+    if (partial) {
+      near.erase(std::remove_if(
+                     near.begin(), near.end(),
+                     [&](std::size_t o) { return !may_push(scenario.zones[o], start, margin); }),
+                 near.end());
+    }
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    if (push_out(scenario, near, margin, p) > kPushReach && partial) {
       p = start;
       every.resize(scenario.zones.size());
       std::iota(every.begin(), every.end(), std::size_t{0});
