@@ -90,8 +90,9 @@ double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* 
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     // l < R_hard only, in threat order
     threats_near_kept(s, path[j], path[j + 1], 0.0, near, [&](std::size_t o) {
-      return !(segment_distance_lower_bound(s.zones[o], path[j], path[j + 1]) >=
-               s.zones[o].radii.hard);
+      const ThreatZone& zone = s.zones[o];
+      return !surely_beyond(zone, path[j], path[j + 1], zone.radii.hard) &&
+             !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= zone.radii.hard);
     });
     for (const std::size_t o : near) {
       const ThreatZone& zone = s.zones[o];

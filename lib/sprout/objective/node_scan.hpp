@@ -10,6 +10,7 @@
 //   it is provably farther;
 // - the zone's shape is decided once per range, not per node.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -35,6 +36,26 @@ NodeRange nodes_within(const ThreatZone& zone, const SegmentNodes& seg, double r
 // The node nearest to where the segment's line comes closest to the zone (0 where nodes_within
 // gives every node): one node, measured first, gives a pair's search for a minimum its bound.
 std::size_t nearest_node(const ThreatZone& zone, const SegmentNodes& seg);
+
+// Whether segment_distance_lower_bound(zone, a, b) is surely >= r, decided without it: the
+// distance from the zone's centre to the box the segment spans (horizontal for a cylinder) is at
+// most the distance to the segment, and beyond r by a pad far above both computations' round-off.
+// False when in doubt (and for non-finite input). A caller that skips a pair on
+// `segment_distance_lower_bound(...) >= r` may skip it on this first: at thousands of threats most
+// of the index's answer is beyond reach, and this test is a few comparisons instead of a root and
+// a division.
+inline bool surely_beyond(const ThreatZone& zone, const Vec3& a, const Vec3& b, double r) {
+  const Vec3& c = zone.center;
+  const auto gap = [](double lo, double hi, double x) { return std::max({lo - x, x - hi, 0.0}); };
+  const double gx = gap(std::min(a.x(), b.x()), std::max(a.x(), b.x()), c.x());
+  const double gy = gap(std::min(a.y(), b.y()), std::max(a.y(), b.y()), c.y());
+  const double gz = zone.shape == ThreatShape::cylinder
+                        ? 0.0
+                        : gap(std::min(a.z(), b.z()), std::max(a.z(), b.z()), c.z());
+  const double scale = a.cwiseAbs().sum() + b.cwiseAbs().sum() + c.cwiseAbs().sum();
+  const double wide = r + 1e-9 * (std::fabs(r) + scale) + 1e-6;
+  return gx * gx + gy * gy + gz * gz > wide * wide && std::isfinite(scale);
+}
 
 // One segment's check nodes, and their distances to one zone at a time. Reused across segments
 // and calls (a thread_local in its callers), so that an evaluation allocates nothing once warm.

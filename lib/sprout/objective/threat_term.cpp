@@ -19,8 +19,10 @@ double ThreatTerm::value(const Scenario& s, const Waypoints& path) const {
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     // Only a zone whose danger radius reaches the segment pays (l < L); in threat order.
     threats_near_kept(s, path[j], path[j + 1], 0.0, near, [&](std::size_t o) {
-      return !(segment_distance_lower_bound(s.zones[o], path[j], path[j + 1]) >=
-               s.zones[o].radii.danger);
+      const ThreatZone& zone = s.zones[o];
+      const double L = zone.radii.danger;
+      return !surely_beyond(zone, path[j], path[j + 1], L) &&
+             !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= L);
     });
     for (const std::size_t o : near) {
       const ThreatZone& zone = s.zones[o];
@@ -67,8 +69,10 @@ double ThreatTerm::surrogate(const Scenario& s, const Waypoints& path, Waypoints
     const double inv_m = 1.0 / static_cast<double>(seg.m);
     // The blends reach tau beyond L (l < L + tau); in threat order.
     threats_near_kept(s, path[j], path[j + 1], tau, near, [&](std::size_t o) {
-      return !(segment_distance_lower_bound(s.zones[o], path[j], path[j + 1]) >=
-               s.zones[o].radii.danger + tau);
+      const ThreatZone& zone = s.zones[o];
+      const double reach = zone.radii.danger + tau;
+      return !surely_beyond(zone, path[j], path[j + 1], reach) &&
+             !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= reach);
     });
     for (const std::size_t o : near) {
       const ThreatZone& zone = s.zones[o];
