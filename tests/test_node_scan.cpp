@@ -72,9 +72,8 @@ PlainCollisions plain_collisions(const Scenario& s, const Waypoints& path) {
         r.min_clearance = std::min(r.min_clearance, l - zone.radii.hard);
         if (l > zone.radii.hard) continue;
         const double depth = zone.radii.hard - l;
-        auto hit = std::find_if(r.hits.begin(), r.hits.end(), [&](const auto& h) {
-          return h.threat == o;
-        });
+        auto hit = std::find_if(r.hits.begin(), r.hits.end(),
+                                [&](const auto& h) { return h.threat == o; });
         if (hit == r.hits.end()) {
           r.hits.push_back({o, 1, j, seg.node(k), depth});
         } else {
@@ -172,9 +171,9 @@ TEST_CASE("node scan: every node outside nodes_within's range is farther than th
   for (int trial = 0; trial < 400; ++trial) {
     const ThreatZone& zone = s->zones[rng.index(s->zones.size())];
     const Vec3 a = zone.center + Vec3(rng.normal(), rng.normal(), rng.normal()) * 80;
-    const Vec3 b = rng.uniform() < 0.2 ? a + Vec3(0, 0, rng.uniform(-50, 50))  // vertical
-                                       : zone.center + Vec3(rng.normal(), rng.normal(),
-                                                            rng.normal()) * 80;
+    const Vec3 b = rng.uniform() < 0.2
+                       ? Vec3(a + Vec3(0, 0, rng.uniform(-50, 50)))  // vertical
+                       : Vec3(zone.center + Vec3(rng.normal(), rng.normal(), rng.normal()) * 80);
     const SegmentNodes seg(a, b, 1.0);
     const double r = rng.uniform(0, 100);
     const NodeRange range = nodes_within(zone, seg, r);
