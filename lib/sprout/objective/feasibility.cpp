@@ -19,12 +19,6 @@ namespace {
 // Records one more offender of a kind, keeping the first one's place and the deepest depth.
 void note(std::vector<Violation>& list, ViolationKind kind, std::optional<std::size_t> threat,
           std::size_t index, const Vec3& where, double depth) {
-  // The nodes of one (segment, threat) pair are noted one after another: the last entry first.
-  if (!list.empty() && list.back().kind == kind && list.back().threat == threat) {
-    ++list.back().count;
-    list.back().worst = std::max(list.back().worst, depth);
-    return;
-  }
   for (auto& v : list) {
     if (v.kind == kind && v.threat == threat) {
       ++v.count;
@@ -33,6 +27,20 @@ void note(std::vector<Violation>& list, ViolationKind kind, std::optional<std::s
     }
   }
   list.push_back(Violation{kind, threat, 1, index, where, depth, ""});
+}
+
+// note() for a threat collision, its entry found through slot (threat -> 1 + place in list, 0
+// for none) instead of a search: a line across thousands of threats collides with hundreds.
+void note_collision(std::vector<Violation>& list, std::vector<std::size_t>& slot, std::size_t o,
+                    std::size_t index, const Vec3& where, double depth) {
+  if (slot[o] != 0) {
+    Violation& v = list[slot[o] - 1];
+    ++v.count;
+    v.worst = std::max(v.worst, depth);
+    return;
+  }
+  list.push_back(Violation{ViolationKind::threat_collision, o, 1, index, where, depth, ""});
+  slot[o] = list.size();
 }
 
 std::string describe(const Violation& v, const Scenario& s) {
@@ -94,6 +102,17 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
   double min_clearance = kInfinity;
   thread_local std::vector<std::size_t> near;
   thread_local SegmentScan scan;
+  // slot[o]: 1 + the place of threat o's collision entry in `out`, 0 for none yet (reset below).
+  thread_local std::vector<std::size_t> slot;
+  slot.resize(std::max(slot.size(), s.zones.size()), 0);
+  struct Reset {  // leaves slot all 0 however the check ends
+    std::vector<Violation>& out;
+    ~Reset() {
+      for (const Violation& v : out) {
+        if (v.kind == ViolationKind::threat_collision) slot[*v.threat] = 0;
+      }
+    }
+  } reset{out};
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
@@ -106,8 +125,14 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
                s.zones[o].radii.hard;
       };
       const auto useful = [&](double bound) { return !(bound > 0 && bound >= min_clearance); };
+      // Surely useless: l - R_hard > 0 and >= the minimum for every node.
+      const auto surely_useless = [&](std::size_t o) {
+        const double beyond = s.zones[o].radii.hard + std::max(min_clearance, 0.0);
+        return surely_beyond(s.zones[o], path[j], path[j + 1], beyond + 1e-9 * std::fabs(beyond));
+      };
       const std::size_t answered = threats_near_kept(
-          s, path[j], path[j + 1], reach, near, [&](std::size_t o) { return useful(bound_of(o)); });
+          s, path[j], path[j + 1], reach, near,
+          [&](std::size_t o) { return !surely_useless(o) && useful(bound_of(o)); });
       for (const std::size_t o : near) {
         const auto& zone = s.zones[o];
         const double hard = zone.radii.hard;
@@ -123,7 +148,7 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
         scan.for_each_distance(zone, range, [&](std::size_t k, double l) {
           min_clearance = std::min(min_clearance, l - hard);
           if (first && l <= hard) {
-            note(out, ViolationKind::threat_collision, o, j, scan.node(k), hard - l);
+            note_collision(out, slot, o, j, scan.node(k), hard - l);
           }
         });
       }
