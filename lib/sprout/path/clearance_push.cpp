@@ -15,6 +15,19 @@ namespace {
 // longer hold all that can push it, m.
 constexpr double kPushReach = 50;
 
+// Whether zone.distance(p) is surely >= wanted (or the zone does not measure p), by squares and
+// with a pad far beyond round-off: most zones of a pass over every zone are far, and this spares
+// them the root.
+bool surely_clear(const ThreatZone& zone, const Vec3& p, double wanted) {
+  const double dx = p.x() - zone.center.x(), dy = p.y() - zone.center.y();
+  const double dz = zone.shape == ThreatShape::cylinder ? 0.0 : p.z() - zone.center.z();
+  const double scale = std::fabs(p.x()) + std::fabs(p.y()) + std::fabs(p.z()) +
+                       std::fabs(zone.center.x()) + std::fabs(zone.center.y()) +
+                       std::fabs(zone.center.z());
+  const double wide = wanted + 1e-9 * (std::fabs(wanted) + scale) + 1e-6;
+  return dx * dx + dy * dy + dz * dz > wide * wide && std::isfinite(scale) && wanted > 0;
+}
+
 // Pushes p out of the zones in `order`, in that order; returns how far it went in all.
 double push_out(const Scenario& scenario, const std::vector<std::size_t>& order, double margin,
                 Vec3& p) {
@@ -23,6 +36,7 @@ double push_out(const Scenario& scenario, const std::vector<std::size_t>& order,
     const ThreatZone& zone = scenario.zones[o];
     double l = 0;
     const double wanted = zone.radii.hard + margin;
+    if (surely_clear(zone, p, wanted)) continue;
     if (!zone.distance(p, l) || l >= wanted || l <= 0) continue;
     Vec3 out = p - zone.center;
     if (zone.shape == ThreatShape::cylinder) out.z() = 0;
