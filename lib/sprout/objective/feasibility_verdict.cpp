@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sprout/objective/feasibility.hpp"
+#include "sprout/objective/node_scan.hpp"
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/scenario/threat_index.hpp"
 
@@ -27,7 +28,10 @@ bool clear_of_threats(const Scenario& s, const Vec3& a, const Vec3& b, const Seg
   for (const std::size_t o : near) {
     const ThreatZone& zone = s.zones[o];
     const double hard = zone.radii.hard;
-    if (segment_distance_lower_bound(zone, a, b) > hard) continue;
+    // Most of a dense scene's answer lies beyond reach: the box test first, then the exact bound.
+    if (surely_beyond(zone, a, b, hard) || segment_distance_lower_bound(zone, a, b) > hard) {
+      continue;
+    }
     for (std::size_t k = 0; k <= seg.m; ++k) {
       double l = 0;
       if (zone.distance(seg.node(k), l) && l <= hard) return false;
