@@ -115,6 +115,48 @@ double lookup_plain_light(const ObstacleModel& model, const Vec3& bud, const Vec
   return light;
 }
 
+// The brightest cubes of a plain field, brightest first, ties by index: those a lazy pass keeps.
+std::vector<std::size_t> plain_brightest(const std::vector<double>& plain) {
+  std::vector<std::size_t> order(plain.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return plain[a] > plain[b]; });
+  std::erase_if(order, [&](std::size_t c) { return !(plain[c] > 0); });
+  order.resize(std::min(order.size(), plant_growth::LightField::kBrightest));
+  return order;
+}
+
+// The cubes of a bud at (500, 500, 200), its target at (1500, 500, 200), and how many of them the
+// one threat `t` shadows, after checking that each is lit as the plain loop lights it and that
+// the lazy pass keeps the plain field's brightest.
+struct ShadowCount {
+  std::size_t cubes = 0, shadowed = 0;
+};
+
+ShadowCount shadowed_cubes(const Threat& t) {
+  auto s = lookup_scene(0, 1);
+  s->threats = {t};
+  s->target = Vec3(1500, 500, 200);
+  build_derived(*s);
+  const ObstacleModel model(*s, false);
+  const plant_growth::CubeLattice lattice(50, 10);
+  plant_growth::LightField field(model, lattice, 0.5);
+  const Vec3 bud(500, 500, 200);
+  field.illuminate(bud);
+  std::vector<std::size_t> lazy;
+  for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
+  field.complete();
+  ShadowCount count{field.size(), 0};
+  std::vector<double> plain(field.size());
+  for (std::size_t c = 0; c < field.size(); ++c) {
+    plain[c] = lookup_plain_light(model, bud, field.centre(c), 0.5, false);
+    CHECK(field.light(c) == plain[c]);
+    count.shadowed += model.occludes(0, field.centre(c), s->target) ? 1 : 0;
+  }
+  CHECK(lazy == plain_brightest(plain));
+  return count;
+}
+
 }  // namespace
 
 TEST_CASE("plant growth: every cube's light is the plain loop's, whatever the lookups skip") {
@@ -149,13 +191,7 @@ TEST_CASE("plant growth: every cube's light is the plain loop's, whatever the lo
             CHECK(field.light(c) == plain[c]);
           }
           // The brightest of the lazy pass: the plain field's, brightest first, ties by index.
-          std::vector<std::size_t> order(field.size());
-          std::iota(order.begin(), order.end(), std::size_t{0});
-          std::stable_sort(order.begin(), order.end(),
-                           [&](std::size_t a, std::size_t b) { return plain[a] > plain[b]; });
-          std::erase_if(order, [&](std::size_t c) { return !(plain[c] > 0); });
-          order.resize(std::min(order.size(), plant_growth::LightField::kBrightest));
-          CHECK(lazy == order);
+          CHECK(lazy == plain_brightest(plain));
           const double norm = (s->target - s->start).squaredNorm() /
                               std::max((s->target - bud).squaredNorm(), 1e-12);
           CHECK(field.bud_light(bud) == (model.occluded(bud, s->target) ? norm * 0.5 : norm));
@@ -171,27 +207,12 @@ TEST_CASE("plant growth: a sphere that shadows nearly every cube leaves the othe
   // shadows every cube; of radius 44 not those on the far side, which must stay lit.
   for (const double radius : {44.0, 46.0}) {
     CAPTURE(radius);
-    auto s = lookup_scene(0, 1);
     Threat t;
     t.center = Vec3(600, 500, 200);
     t.radius = radius;
-    s->threats = {t};
-    s->target = Vec3(1500, 500, 200);
-    build_derived(*s);
-    const ObstacleModel model(*s, false);
-    const plant_growth::CubeLattice lattice(50, 10);
-    plant_growth::LightField field(model, lattice, 0.5);
-    const Vec3 bud(500, 500, 200);
-    field.illuminate(bud);
-    field.complete();
-    std::size_t shadowed = 0;
-    for (std::size_t c = 0; c < field.size(); ++c) {
-      const double plain = lookup_plain_light(model, bud, field.centre(c), 0.5, false);
-      CHECK(field.light(c) == plain);
-      shadowed += model.occludes(0, field.centre(c), s->target) ? 1 : 0;
-    }
-    if (radius > 45) CHECK(shadowed == field.size());
-    if (radius < 45) CHECK(shadowed < field.size());
+    const ShadowCount count = shadowed_cubes(t);
+    if (radius > 45) CHECK(count.shadowed == count.cubes);
+    if (radius < 45) CHECK(count.shadowed < count.cubes);
   }
 }
 
@@ -211,41 +232,16 @@ TEST_CASE("plant growth: a cylinder that shadows nearly every cube leaves the ot
       CAPTURE(radius);
       CAPTURE(band.z_min);
       CAPTURE(band.z_max);
-      auto s = lookup_scene(0, 1);
       Threat t;
       t.shape = ThreatShape::cylinder;
       t.center = Vec3(600, 500, 200);
       t.radius = radius;
       t.z_min = band.z_min;
       t.z_max = band.z_max;
-      s->threats = {t};
-      s->target = Vec3(1500, 500, 200);
-      build_derived(*s);
-      const ObstacleModel model(*s, false);
-      const plant_growth::CubeLattice lattice(50, 10);
-      plant_growth::LightField field(model, lattice, 0.5);
-      const Vec3 bud(500, 500, 200);
-      field.illuminate(bud);
-      std::vector<std::size_t> lazy;
-      for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
-      field.complete();
-      std::size_t shadowed = 0;
-      std::vector<double> plain(field.size());
-      for (std::size_t c = 0; c < field.size(); ++c) {
-        plain[c] = lookup_plain_light(model, bud, field.centre(c), 0.5, false);
-        CHECK(field.light(c) == plain[c]);
-        shadowed += model.occludes(0, field.centre(c), s->target) ? 1 : 0;
-      }
-      std::vector<std::size_t> order(field.size());
-      std::iota(order.begin(), order.end(), std::size_t{0});
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return plain[a] > plain[b]; });
-      std::erase_if(order, [&](std::size_t c) { return !(plain[c] > 0); });
-      order.resize(std::min(order.size(), plant_growth::LightField::kBrightest));
-      CHECK(lazy == order);
+      const ShadowCount count = shadowed_cubes(t);
       const bool holds_every_line = band.z_max > 260;  // cubes reach 250 m, the target 200 m
-      if (radius > 45 && holds_every_line) CHECK(shadowed == field.size());
-      if (radius < 45 || !holds_every_line) CHECK(shadowed < field.size());
+      if (radius > 45 && holds_every_line) CHECK(count.shadowed == count.cubes);
+      if (radius < 45 || !holds_every_line) CHECK(count.shadowed < count.cubes);
     }
   }
 }
