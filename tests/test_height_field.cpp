@@ -232,8 +232,11 @@ TEST_CASE("height field: a point's block maximum is the highest node of its bloc
   std::mt19937 rng(17);
   std::uniform_real_distribution<float> uh(-5, 100);
   const std::size_t block = sprout::HeightField::kBlock;
-  for (const auto& [rows, cols] :
+  // Not a structured binding: doctest's CAPTURE takes its names into a lambda, which clang refuses
+  // for a binding.
+  for (const auto& shape :
        {std::pair<std::size_t, std::size_t>{2, 2}, {9, 9}, {17, 10}, {20, 33}, {2, 40}}) {
+    const std::size_t rows = shape.first, cols = shape.second;
     CAPTURE(rows);
     CAPTURE(cols);
     std::vector<float> heights(rows * cols);
