@@ -41,9 +41,5 @@ struct SafetyReport {
 SafetyReport assess_safety(const Scenario& scenario, const Waypoints& path,
                            bool with_messages = true);
 
-// assess_safety(scenario, path).feasible, and only that: the same tests of the same check nodes,
-// ending at the first violation, with no clearances, angles or notes (Objective::total, which
-// thousands of candidates pass through, needs the verdict alone).
-bool path_feasible(const Scenario& scenario, const Waypoints& path);
 
 }  // namespace sprout

@@ -1,5 +1,7 @@
 #include "sprout/objective/objective.hpp"
 
+#include "sprout/path/obstacle_model.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -34,6 +36,7 @@ double Evaluation::term(const std::string& name) const {
 Objective::Objective(std::shared_ptr<const Scenario> scenario, SurrogateOptions options)
     : scenario_(std::move(scenario)), options_(options) {
   if (!scenario_) throw std::invalid_argument("Objective needs a scenario");
+  solids_ = std::make_shared<const ObstacleModel>(*scenario_, /*threat_sphere=*/true);
   const Weights& w = scenario_->weights;
   terms_.push_back({std::make_shared<LengthTerm>(), w.length});              // b1 Z1
   terms_.push_back({std::make_shared<AltitudeTerm>(options_), w.altitude});  // b2 Z2
@@ -150,7 +153,7 @@ Evaluation Objective::evaluate(const Waypoints& path) const {
 
 double Objective::total(const Waypoints& path) const {
   require_path(path);
-  if (!path_feasible(*scenario_, path)) return std::numeric_limits<double>::infinity();
+  if (!solids_->path_clear(path)) return std::numeric_limits<double>::infinity();
   std::string fault;
   const std::vector<double> values = term_values(path, &fault);
   double z = 0;

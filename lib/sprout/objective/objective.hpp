@@ -10,6 +10,8 @@
 
 namespace sprout {
 
+class ObstacleModel;  // sprout/path/obstacle_model.hpp
+
 // A term whose exact value is +inf for a path: the path is infeasible, whatever the weight.
 struct InfiniteTerm {
   std::string term;
@@ -72,6 +74,8 @@ class Objective {
  private:
   std::size_t index_of(const std::string& name) const;
   std::shared_ptr<const Scenario> scenario_;
+  // The scenario's solids at R_hard: total()'s feasibility verdict (ObstacleModel::path_clear).
+  std::shared_ptr<const ObstacleModel> solids_;
   SurrogateOptions options_;
   std::vector<WeightedTerm> terms_;
 };

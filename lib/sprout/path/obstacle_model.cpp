@@ -66,6 +66,14 @@ bool ObstacleModel::segment_clear(const Vec3& a, const Vec3& b) const {
   return true;
 }
 
+bool ObstacleModel::path_clear(const Waypoints& path) const {
+  if (path.empty() || !free_point(path.front())) return false;
+  for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+    if (!segment_clear(path[j], path[j + 1])) return false;
+  }
+  return true;
+}
+
 bool ObstacleModel::occludes(std::size_t o, const Vec3& a, const Vec3& b) const {
   const ThreatZone& zone = scenario_->zones[o];
   const double r = radius_[o];

@@ -29,6 +29,10 @@ class ObstacleModel {
   // R_u. a is assumed clear already (it is a grown node). The box and an absolute altitude band
   // are convex, so the end points decide them.
   bool segment_clear(const Vec3& a, const Vec3& b) const;
+  // Whether every waypoint is a free_point and every segment segment_clear: built with
+  // threat_sphere, exactly assess_safety's verdict (feasibility.hpp), which Objective::total needs
+  // alone, ending at the first violation.
+  bool path_clear(const Waypoints& path) const;
   // Whether the straight line a -> b passes within radius(o) of zone o (a shadow, eq. 14), exactly
   // over the continuous segment; a cylinder counts only the part of the line inside its z range.
   bool occludes(std::size_t o, const Vec3& a, const Vec3& b) const;
