@@ -74,17 +74,10 @@ bool ObstacleModel::path_clear(const Waypoints& path) const {
   return true;
 }
 
-bool ObstacleModel::occludes(std::size_t o, const Vec3& a, const Vec3& b) const {
+bool ObstacleModel::occludes_clipped(std::size_t o, const Vec3& a, const Vec3& b) const {
   const ThreatZone& zone = scenario_->zones[o];
   const double r = radius_[o];
-  if (zone.shape == ThreatShape::sphere) return segment_distance_lower_bound(zone, a, b) <= r;
-  // A cylinder: keep the part of the segment inside [z_min, z_max], then measure horizontally.
   const Vec3 d = b - a;
-  // Inside the band already (an endless cylinder's every segment): the clip below would keep
-  // t0 = 0 and t1 = 1 exactly, so the same ends, a + 0 d = a and a + 1 d, without its divisions.
-  if (std::min(a.z(), b.z()) >= zone.z_min && std::max(a.z(), b.z()) <= zone.z_max) {
-    return segment_distance_lower_bound(zone, a, a + d) <= r;
-  }
   const double dz = b.z() - a.z();
   double t0 = 0, t1 = 1;
   if (dz == 0) {
