@@ -49,9 +49,11 @@ ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double c
   std::vector<Span> spans(n);
   for (;;) {
     inverse_ = 1 / cell_;
+    std::size_t count[3];
     for (int a = 0; a < 3; ++a) {
-      count_[a] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(size[a] / cell_)));
+      count[a] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(size[a] / cell_)));
     }
+    set_counts(count);
     std::size_t entries = 0;
     for (std::size_t o = 0; o < n; ++o) {
       const Vec3& c = s.zones[o].center;
@@ -92,6 +94,19 @@ ZoneGrid::ZoneGrid(const Scenario& s, const std::vector<double>& reach, double c
   for (std::size_t o = 0; o < n; ++o) {
     each_cell(spans[o], [&](std::size_t c) { zones_[next[c]++] = static_cast<std::uint32_t>(o); });
   }
+}
+
+bool ZoneGrid::empty_in(const Vec3& lo, const Vec3& hi) const {
+  if (first_.empty()) return every_.empty();
+  if (!lo.allFinite() || !hi.allFinite()) return zones_.empty();
+  const std::size_t i0 = index(lo.x(), 0), i1 = index(hi.x(), 0);
+  for (std::size_t k = index(lo.z(), 2); k <= index(hi.z(), 2); ++k) {
+    for (std::size_t j = index(lo.y(), 1); j <= index(hi.y(), 1); ++j) {
+      const std::size_t row = (k * count_[1] + j) * count_[0];
+      if (first_[row + i1 + 1] != first_[row + i0]) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace sprout::plant_growth

@@ -42,6 +42,12 @@ class ZoneGrid {
     return {zones_.data() + first_[c], zones_.data() + first_[c + 1]};
   }
 
+  // Whether every point of the box [lo, hi] gets an empty list from at(): no zone's reach meets
+  // a cell the box touches (at() clamps as this does, so a point in the box falls in one of
+  // them). A row of cells along x is one stretch of the lists, so a box costs a lookup per row.
+  // Below min_gridded zones: whether there are none.
+  bool empty_in(const Vec3& lo, const Vec3& hi) const;
+
   double cell() const { return cell_; }
   // Whether the cells have lists of their own (false: every point gets every zone).
   bool gridded() const { return !first_.empty(); }
@@ -52,15 +58,23 @@ class ZoneGrid {
 
   // The cell of v along axis a, clamped to the grid: floor and clamp never reorder, so a point
   // within a zone's reach falls in a cell of the zone's (clamped) span, beyond the box too.
-  // Clamped before the truncation, which is then the floor. (Hot: a multiplication, no floor.)
+  // Clamped before the truncation, which is then the floor. (Hot: a multiplication, no floor,
+  // and the limit and the truncation in signed arithmetic, which x86 converts in one step.)
   std::size_t index(double v, int a) const {
     const double f = (v - origin_[a]) * inverse_;
-    return static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(count_[a] - 1)));
+    return static_cast<std::size_t>(static_cast<std::int64_t>(std::clamp(f, 0.0, last_[a])));
+  }
+  void set_counts(const std::size_t (&count)[3]) {
+    for (int a = 0; a < 3; ++a) {
+      count_[a] = count[a];
+      last_[a] = static_cast<double>(count[a] - 1);
+    }
   }
 
   Vec3 origin_ = Vec3::Zero();
   double cell_ = 1, inverse_ = 1;  // inverse_ = 1 / cell_
   std::size_t count_[3] = {1, 1, 1};
+  double last_[3] = {0, 0, 0};        // count_[a] - 1
   std::vector<std::uint32_t> first_;  // cell c's zones are zones_[first_[c] .. first_[c + 1])
   std::vector<std::uint32_t> zones_;
   std::vector<std::uint32_t> every_;  // 0 .. zones - 1
