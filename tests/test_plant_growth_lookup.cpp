@@ -245,3 +245,120 @@ TEST_CASE("plant growth: a cylinder that shadows nearly every cube leaves the ot
     }
   }
 }
+
+TEST_CASE("plant growth: a box the grid calls empty gives every point in it an empty list") {
+  for (const std::size_t count : {std::size_t{50}, std::size_t{400}}) {
+    CAPTURE(count);
+    const auto s = lookup_scene(count, 640 + count);
+    std::vector<double> reach;
+    for (const ThreatZone& zone : s->zones) reach.push_back(zone.radii.danger);
+    const plant_growth::ZoneGrid grid(*s, reach, 10, 0);
+    Rng rng(count + 41);
+    std::size_t empty = 0, full = 0;
+    for (int q = 0; q < 400; ++q) {
+      const Vec3 c(rng.uniform(-100, kLookupSide + 100), rng.uniform(-100, kLookupSide + 100),
+                   rng.uniform(-50, 450));
+      const Vec3 half(rng.uniform(0, 60), rng.uniform(0, 60), rng.uniform(0, 60));
+      const Vec3 lo = c - half, hi = c + half;
+      CAPTURE(lo.transpose());
+      CAPTURE(hi.transpose());
+      const bool none = grid.empty_in(lo, hi);
+      (none ? empty : full) += 1;
+      bool every_list_empty = true;
+      for (int k = 0; k < 60; ++k) {
+        Vec3 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+               rng.uniform(lo.z(), hi.z()));
+        if (k < 8)
+          p = Vec3(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+        if (!grid.at(p).empty()) every_list_empty = false;
+      }
+      if (none) CHECK(every_list_empty);
+    }
+    // A box around a zone's centre holds that zone.
+    CHECK_FALSE(grid.empty_in(s->zones[0].center, s->zones[0].center));
+    // Both answers occur, so the check above is exercised.
+    CHECK(empty > 0);
+    CHECK(full > 0);
+  }
+}
+
+TEST_CASE("plant growth: partly shadowed buds keep the plain field's brightest") {
+  // A long map and a far target: every bound lies within a few per cent of the next, so the
+  // shadowed cubes are set aside until the unshadowed have lit (light_field.cpp). Each bud stands
+  // before a zone at its height, off to one side, which shadows some of its cubes. Low cylinders
+  // below the line of sight come near it in plan view and so are tested cube by cube, shadowing
+  // none: without them a bud has few zones to test, with them more than the field's threshold
+  // (it orders the tests differently).
+  for (const std::size_t low : {std::size_t{0}, std::size_t{60}}) {
+    auto s = std::make_shared<Scenario>();
+    s->name = "long";
+    s->bounds.min = Vec3(0, 0, 0);
+    s->bounds.max = Vec3(20000, 1000, 400);
+    s->start = Vec3(10, 500, 200);
+    s->target = Vec3(19990, 500, 200);
+    s->altitude.min = 0;
+    s->altitude.max = 400;
+    Rng rng(low + 5);
+    for (std::size_t i = 0; i < 30; ++i) {
+      Threat t;
+      t.center = Vec3(rng.uniform(500, 19000), rng.uniform(300, 700), rng.uniform(150, 250));
+      t.radius = rng.uniform(10, 40);
+      if (i % 3 == 0) t.shape = ThreatShape::cylinder;
+      if (i % 6 == 0) {
+        t.z_min = t.center.z() - 60;
+        t.z_max = t.center.z() + 60;
+      }
+      s->threats.push_back(t);
+    }
+    for (std::size_t i = 0; i < low; ++i) {
+      Threat t;
+      t.shape = ThreatShape::cylinder;
+      t.center = Vec3(rng.uniform(0, 20000), rng.uniform(480, 520), 40);
+      t.radius = rng.uniform(5, 20);
+      t.z_min = 0;
+      t.z_max = 80;
+      s->threats.push_back(t);
+    }
+    build_derived(*s);
+    const plant_growth::CubeLattice lattice(50, 10);
+    for (const bool sphere : {false, true}) {
+      for (const bool danger : {false, true}) {
+        CAPTURE(low);
+        CAPTURE(sphere);
+        CAPTURE(danger);
+        const ObstacleModel model(*s, sphere);
+        plant_growth::LightField field(model, lattice, 0.5, danger);
+        std::size_t partly = 0;
+        for (int q = 0; q < 16; ++q) {
+          // Before one of the first 30 zones (at the line's height), its centre off the bud's
+          // line of sight by up to its radius, its nearest cube clear of its danger zone.
+          const ThreatZone& z = s->zones[rng.index(30)];
+          const double off = rng.uniform(0.2, 1.0) * z.radii.hard;
+          const Vec3 bud = z.center + Vec3(-(z.radii.danger + rng.uniform(60, 200)),
+                                           rng.uniform() < 0.5 ? off : -off, 0);
+          CAPTURE(q);
+          CAPTURE(bud.transpose());
+          field.illuminate(bud);
+          std::vector<std::size_t> lazy;
+          for (std::size_t r = 0; r < field.lit_count(); ++r) lazy.push_back(field.brightest(r));
+          field.complete();
+          std::vector<double> plain(field.size());
+          std::size_t shadowed = 0;
+          for (std::size_t c = 0; c < field.size(); ++c) {
+            plain[c] = lookup_plain_light(model, bud, field.centre(c), 0.5, danger);
+            CHECK(field.light(c) == plain[c]);
+            for (std::size_t o = 0; o < s->zones.size(); ++o) {
+              if (model.occludes(o, field.centre(c), s->target)) {
+                ++shadowed;
+                break;
+              }
+            }
+          }
+          CHECK(lazy == plain_brightest(plain));
+          if (shadowed > 0 && shadowed < field.size()) ++partly;
+        }
+        CHECK(partly >= 6);  // the case this test is about
+      }
+    }
+  }
+}

@@ -17,6 +17,17 @@ constexpr double kMinSquaredDistance = 1e-12;
 // The cell of a lookup the field builds itself: a fifth of the search radius, as the paper's bond
 // (10 m) is of its d (50 m).
 constexpr double kCubesAcross = 5;
+// A partly shadowed bud tests a cube's shadow before its zones when it has at most this many
+// shadow zones (an unshadowed cube pays for each), after them otherwise (a cube inside a solid
+// zone then pays none). Measured (callgrind, the light field's instructions in `sprout plan` on
+// the scaling maps at 1000 threats, 2026-12-18): 5 km / 1 km 2.38 / 6.12 billion at 8, 2.23 /
+// 6.21 at 16, 2.18 / 6.84 at 32; shadow first always: 2.18 / 7.48, never: 2.53 / 6.10.
+constexpr std::size_t kFewShadows = 16;
+// The stretch of the line of sight next to the target whose zones are asked first, in search
+// radii. Measured (callgrind, `sprout plan` on the 1 km scaling map at 10 000 threats, one
+// thread, 2026-12-18): 63.7 billion instructions at 1, 59.8 at 2, 58.7 at 4 (65.5 without);
+// within 0.4 % of one another at 1000 threats on the 1 km and 20 km maps.
+constexpr double kNearTargetRadii = 4;
 
 // Whether `zone`, solid out to r, blocks the line of sight to the target t of every cube centre
 // within d of the bud b. The line from a cube x = b + o (|o| <= d) to t passes, at the parameter s
@@ -75,9 +86,11 @@ LightField::LightField(const ObstacleModel& model, const CubeLattice& lattice,
   shadow_zones_.reserve(model.scenario().zones.size());
   near_zones_.reserve(model.scenario().zones.size());
   danger_zones_.reserve(model.scenario().zones.size());
+  deferred_.reserve(lattice.size());
   light_.assign(lattice.size(), 0.0);
   column_ground_.assign(lattice.columns(), 0.0);
   column_stamp_.assign(lattice.columns(), 0);
+  zone_stamp_.assign(model.scenario().zones.size(), 0);
 }
 
 // Brighter first; among equal lights the lower index first, whatever order the cubes come in.
@@ -114,8 +127,14 @@ double LightField::ground_under(std::size_t cube, const Vec3& centre) {
 // The checks go cheapest first, and once the light is known to end below `floor` (it only ever
 // falls) the rest is skipped: such a cube cannot be among the brightest, and 0 is returned.
 double LightField::cube_light(std::size_t cube, double bound, double floor) {
-  const Scenario& s = model_->scenario();
   const Vec3 p = bud_ + lattice_->offset(cube);
+  const double light = light_before_shadow(p, bound, floor);
+  if (!(light > 0)) return 0;
+  return light_after_shadow(cube, p, light, floor, all_shadowed_ || shadowed(p));
+}
+
+double LightField::light_before_shadow(const Vec3& p, double bound, double floor) const {
+  const Scenario& s = model_->scenario();
   if (p.x() < s.bounds.min.x() || p.x() > s.bounds.max.x() || p.y() < s.bounds.min.y() ||
       p.y() > s.bounds.max.y() || p.z() < s.bounds.min.z() || p.z() > s.bounds.max.z()) {
     return 0;
@@ -125,7 +144,7 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   // The zones that may hold p, from its cell (threat_lookup.hpp): a superset of the plain loop's.
   const auto& reach = lookup_->reach;
   const auto solid_zones =
-      per_bud_ ? std::span<const std::uint32_t>(near_zones_) : lookup_->solid.at(p);
+      per_bud_ || no_solid_ ? std::span<const std::uint32_t>(near_zones_) : lookup_->solid.at(p);
   for (const std::uint32_t o : solid_zones) {
     if (reach[o].beyond(p, reach[o].solid2)) continue;
     double l = 0;
@@ -134,9 +153,9 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
   double light = bound;
   // The first zone in threat order whose danger zone holds p decides the depth: the cell's list
   // is in threat order and holds every such zone.
-  const auto danger_zones = !danger_shadow_ ? std::span<const std::uint32_t>()
-                            : per_bud_      ? std::span<const std::uint32_t>(danger_zones_)
-                                            : lookup_->danger->at(p);
+  const auto danger_zones = !danger_shadow_          ? std::span<const std::uint32_t>()
+                            : per_bud_ || no_danger_ ? std::span<const std::uint32_t>(danger_zones_)
+                                                     : lookup_->danger->at(p);
   for (const std::uint32_t o : danger_zones) {
     if (reach[o].beyond(p, reach[o].danger2)) continue;
     double l = 0;
@@ -151,26 +170,31 @@ double LightField::cube_light(std::size_t cube, double bound, double floor) {
       break;
     }
   }
-  if (light < floor) return 0;
-  if (all_shadowed_) {
-    light *= shadow_factor_;
-  } else {
-    for (std::size_t o : shadow_zones_) {
-      if (model_->occludes(o, p, s.target)) {
-        light *= shadow_factor_;  // one shadow dims once, however many threats cast it
-        break;
-      }
-    }
-  }
+  return light < floor ? 0 : light;
+}
+
+double LightField::light_after_shadow(std::size_t cube, const Vec3& p, double light, double floor,
+                                      bool shadowed) {
+  if (shadowed) light *= shadow_factor_;  // one shadow dims once, however many threats cast it
   if (light < floor) return 0;
   // The terrain last: the bilinear height is the dearest read, and most cubes fly clear of the
   // block maximum under the bud.
+  const Scenario& s = model_->scenario();
+  const bool relative = s.altitude.reference == AltitudeReference::terrain;
   if (s.terrain && (relative || p.z() < terrain_floor_)) {
     const double h = ground_under(cube, p);
     if (relative && (p.z() - h < s.altitude.min || p.z() - h > s.altitude.max)) return 0;
     if (p.z() - h < s.uav.safe_radius) return 0;
   }
   return light;
+}
+
+bool LightField::shadowed(const Vec3& centre) const {
+  const Vec3& target = model_->scenario().target;
+  for (std::size_t o : shadow_zones_) {
+    if (model_->occludes(o, centre, target)) return true;
+  }
+  return false;
 }
 
 // One zone the sight index answers for this bud: false (the pass ends) when it shadows every cube.
@@ -195,8 +219,9 @@ void LightField::illuminate(const Vec3& bud) {
   bud_ = bud;
   total_ = 0;
   complete_ = false;
-  if (++stamp_ == 0) {  // wrapped: no stale height may pass for this bud's
+  if (++stamp_ == 0) {  // wrapped: no stale height or sorted zone may pass for this bud's
     std::fill(column_stamp_.begin(), column_stamp_.end(), 0);
+    std::fill(zone_stamp_.begin(), zone_stamp_.end(), 0);
     stamp_ = 1;
   }
   brightest_count_ = 0;
@@ -218,6 +243,17 @@ void LightField::illuminate(const Vec3& bud) {
       if (danger_shadow_ && w.norm() - radius_ < zone.radii.danger) danger_zones_.push_back(o);
     }
   }
+  // A bud far from every zone (most, on a wide map): its cells' lists are all empty, and the
+  // cubes need not look them up. near_zones_ and danger_zones_ are then the empty lists they get.
+  no_solid_ = no_danger_ = false;
+  if (!per_bud_) {
+    const double pad = radius_ + 1e-6 + 1e-9 * (bud.cwiseAbs().maxCoeff() + radius_);
+    const Vec3 lo = bud.array() - pad, hi = bud.array() + pad;
+    no_solid_ = lookup_->solid.empty_in(lo, hi);
+    no_danger_ = danger_shadow_ && lookup_->danger->empty_in(lo, hi);
+    near_zones_.clear();
+    danger_zones_.clear();
+  }
   shadow_zones_.clear();
   // The zone that shadowed every cube of the last bud most often shadows this one's too (buds
   // grow a step apart, toward the same target): asked first, it spares the query.
@@ -225,8 +261,23 @@ void LightField::illuminate(const Vec3& bud) {
                   shadows_every_cube(s.zones[last_shadower_], model_->radius(last_shadower_), bud,
                                      target, radius_);
   if (!all_shadowed_) {
-    // The visit captures one pointer, which std::function keeps without allocating.
-    lookup_->sight.along(bud, target, [this](std::size_t o) { return sort_shadow(o); });
+    // A zone that shadows every cube lies within its radius of the line of sight, less how far
+    // the cubes' lines stray from it there, which shrinks toward the target: in a dense scene the
+    // zones near the target most often hold one, and asked first they spare the walk along the
+    // whole line (in the tree's order, it meets them late). The walk then passes over the zones
+    // already sorted. The visits capture one pointer, which std::function keeps without
+    // allocating.
+    const auto visit = [this](std::size_t o) {
+      if (zone_stamp_[o] == stamp_) return true;
+      zone_stamp_[o] = stamp_;
+      return sort_shadow(o);
+    };
+    const double length = (target - bud).norm();
+    const double near_target = kNearTargetRadii * radius_;
+    if (length > 2 * near_target) {
+      lookup_->sight.along(target - (near_target / length) * (target - bud), target, visit);
+    }
+    if (!all_shadowed_) lookup_->sight.along(bud, target, visit);
   }
   const HeightField* ground = s.terrain.get();
   // Cubes at or above the terrain's block maximum + R_u cannot touch the ground.
@@ -253,6 +304,15 @@ void LightField::illuminate(const Vec3& bud) {
   // rounding keeps the order of products, so a light never exceeds its rounded dimmed bound.
   const double dimmed =
       all_shadowed_ && shadow_factor_ >= 0 && shadow_factor_ <= 1 ? shadow_factor_ : 1.0;
+  // A bud some zones shadow in part: its cubes nearest the target are often the shadowed ones,
+  // and while they are the brightest found, no bound prunes the unshadowed cubes behind them (a
+  // far target leaves every bound within a few per cent of the next). So a shadowed cube waits
+  // until the unshadowed have raised the kBrightest-th light, most often above its own; which
+  // cubes are the brightest does not depend on the order they are lit in.
+  const bool defer_shadowed =
+      !all_shadowed_ && !shadow_zones_.empty() && shadow_factor_ >= 0 && shadow_factor_ <= 1;
+  deferred_.clear();
+  const bool shadow_first = shadow_zones_.size() <= kFewShadows;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::uint32_t c = order[i];
     if (brightest_count_ == kBrightest) {
@@ -269,9 +329,40 @@ void LightField::illuminate(const Vec3& bud) {
       continue;
     }
     ++evaluations_;
-    const double light =
-        cube_light(c, most, brightest_count_ == kBrightest ? brightest_light_[kBrightest - 1] : 0);
+    const double floor = brightest_count_ == kBrightest ? brightest_light_[kBrightest - 1] : 0;
+    double light = 0;
+    if (defer_shadowed && shadow_first) {
+      if (shadowed(centre)) {
+        deferred_.push_back({c, most, true});
+        continue;
+      }
+      const double before = light_before_shadow(centre, most, floor);
+      if (!(before > 0)) continue;
+      light = light_after_shadow(c, centre, before, floor, false);
+    } else if (defer_shadowed) {
+      const double before = light_before_shadow(centre, most, floor);
+      if (!(before > 0)) continue;
+      if (shadowed(centre)) {
+        deferred_.push_back({c, before, false});
+        continue;
+      }
+      light = light_after_shadow(c, centre, before, floor, false);
+    } else {
+      light = cube_light(c, most, floor);
+    }
     if (light > 0) keep_brightest(c, light);
+  }
+  // The shadowed cubes, in the same order, finished against the floor the others have raised
+  // (most of them fall below it at once).
+  for (const Deferred& d : deferred_) {
+    const double floor = brightest_count_ == kBrightest ? brightest_light_[kBrightest - 1] : 0;
+    if (d.light * shadow_factor_ < floor) continue;
+    const Vec3 centre = bud + lattice_->offset(d.cube);
+    const double before = d.zones_pending ? light_before_shadow(centre, d.light, floor) : d.light;
+    if (!(before > 0)) continue;
+    ++evaluations_;
+    const double light = light_after_shadow(d.cube, centre, before, floor, true);
+    if (light > 0) keep_brightest(d.cube, light);
   }
 }
 

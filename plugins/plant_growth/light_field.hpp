@@ -83,7 +83,15 @@ class LightField {
   LightField(const ObstacleModel& model, const CubeLattice& lattice,
              std::shared_ptr<const ThreatLookup> own, double shadow_factor, bool danger_shadow);
   bool sort_shadow(std::size_t zone);
+  // A cube's light (eqs. 14-15) in two steps: before the threats' shadows (the box, the band, the
+  // solid zones and the danger shadow), then the shadow and the terrain. Each returns 0 when the
+  // cube is dark or its light falls below `floor`.
   double cube_light(std::size_t cube, double bound, double floor);
+  double light_before_shadow(const Vec3& centre, double bound, double floor) const;
+  double light_after_shadow(std::size_t cube, const Vec3& centre, double light, double floor,
+                            bool shadowed);
+  // Whether a zone of shadow_zones_ blocks the line from `centre` to the target.
+  bool shadowed(const Vec3& centre) const;
   double ground_under(std::size_t cube, const Vec3& centre);
   double bound(std::size_t cube) const;
   void keep_brightest(std::uint32_t cube, double light);
@@ -103,6 +111,8 @@ class LightField {
   std::vector<double> column_ground_;
   std::vector<std::uint32_t> column_stamp_;
   std::uint32_t stamp_ = 0;
+  // The zones the current bud's shadow pass has sorted: those where zone_stamp_ == stamp_.
+  std::vector<std::uint32_t> zone_stamp_;
   bool complete_ = false;
   double total_ = 0;
   std::array<std::uint32_t, kBrightest> brightest_{};
@@ -116,6 +126,16 @@ class LightField {
   // (all_shadowed_).
   std::vector<std::size_t> shadow_zones_;
   bool all_shadowed_ = false;
+  // No zone's reach meets the current bud's cubes (ZoneGrid::empty_in): their lists are empty.
+  bool no_solid_ = false, no_danger_ = false;
+  // A partly shadowed bud's shadowed cubes, lit after the others (illuminate): reserved for every
+  // cube.
+  struct Deferred {
+    std::uint32_t cube;
+    double light;        // before the shadow: light_before_shadow's, or the bound
+    bool zones_pending;  // the bound: the shadow was tested before the zones
+  };
+  std::vector<Deferred> deferred_;
   std::size_t last_shadower_ = std::numeric_limits<std::size_t>::max();  // none yet
   bool danger_shadow_ = false;
   // Below ZoneGrid::kMinGridded threats the grids hold every zone in every cell: then the
