@@ -4,11 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
+#include <type_traits>
 
 #include "sprout/base/constants.hpp"
 #include "sprout/objective/node_scan.hpp"
 #include "sprout/objective/standard_terms.hpp"
+#include "sprout/objective/stream_number.hpp"
 #include "sprout/path/check_nodes.hpp"
 #include "sprout/path/path_angles.hpp"
 #include "sprout/scenario/threats_near_kept.hpp"
@@ -43,35 +44,47 @@ void note_collision(std::vector<Violation>& list, std::vector<std::size_t>& slot
   slot[o] = list.size();
 }
 
+// The message of a violation. Built by appending (stream_number.hpp), not through a stream: the
+// same text, at a fraction of the cost when a line collides with hundreds of threats.
 std::string describe(const Violation& v, const Scenario& s) {
-  std::ostringstream m;
-  auto at = [&] {
-    std::ostringstream p;
-    p << "(" << v.where.x() << ", " << v.where.y() << ", " << v.where.z() << ")";
-    return p.str();
+  std::string m;
+  const auto put = [&m](const auto&... parts) {
+    const auto one = [&m](const auto& part) {
+      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(part)>>) {
+        append_number(m, part);
+      } else {
+        m += part;
+      }
+    };
+    (one(parts), ...);
   };
+  const auto at = [&] { put("(", v.where.x(), ", ", v.where.y(), ", ", v.where.z(), ")"); };
   switch (v.kind) {
     case ViolationKind::outside_bounds:
-      m << v.count << " waypoint(s) outside the bounds box, first waypoint "
-        << v.segment_or_waypoint << " at " << at();
+      put(v.count, " waypoint(s) outside the bounds box, first waypoint ", v.segment_or_waypoint,
+          " at ");
+      at();
       break;
     case ViolationKind::altitude_band:
-      m << v.count << " waypoint(s) outside altitude [" << s.altitude.min << ", " << s.altitude.max
-        << "], first waypoint " << v.segment_or_waypoint << " at " << at() << ", worst by "
-        << v.worst << " m";
+      put(v.count, " waypoint(s) outside altitude [", s.altitude.min, ", ", s.altitude.max,
+          "], first waypoint ", v.segment_or_waypoint, " at ");
+      at();
+      put(", worst by ", v.worst, " m");
       break;
     case ViolationKind::threat_collision:
-      m << v.count << " check node(s) within the hard radius (" << s.zones[*v.threat].radii.hard
-        << " m) of threats[" << *v.threat << "], first on segment " << v.segment_or_waypoint
-        << " at " << at() << ", deepest " << v.worst << " m inside";
+      put(v.count, " check node(s) within the hard radius (", s.zones[*v.threat].radii.hard,
+          " m) of threats[", *v.threat, "], first on segment ", v.segment_or_waypoint, " at ");
+      at();
+      put(", deepest ", v.worst, " m inside");
       break;
     case ViolationKind::terrain_collision:
-      m << v.count << " check node(s) below terrain + safe radius (" << s.uav.safe_radius
-        << " m), first on segment " << v.segment_or_waypoint << " at " << at() << ", deepest "
-        << v.worst << " m";
+      put(v.count, " check node(s) below terrain + safe radius (", s.uav.safe_radius,
+          " m), first on segment ", v.segment_or_waypoint, " at ");
+      at();
+      put(", deepest ", v.worst, " m");
       break;
   }
-  return m.str();
+  return m;
 }
 
 void check_waypoints(const Scenario& s, const Waypoints& path, std::vector<Violation>& out) {
