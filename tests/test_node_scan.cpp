@@ -236,3 +236,42 @@ TEST_CASE("node scan: nodes exactly on a danger or hard radius") {
     CHECK(assess_safety(*s, path, false).min_threat_clearance == 0);
   }
 }
+
+TEST_CASE("node scan: surely_beyond is sound: whenever it holds, the segment's bound is >= r") {
+  Rng rng(21);
+  const auto s = scene_of(test::random_threats(80, kSide, rng), false);
+  std::size_t held = 0, doubted = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const ThreatZone& zone = s->zones[rng.index(s->zones.size())];
+    const Vec3 a = zone.center + Vec3(rng.normal(), rng.normal(), rng.normal()) * 120;
+    const Vec3 b = rng.uniform() < 0.2
+                       ? Vec3(a + Vec3(0, 0, rng.uniform(-50, 50)))  // vertical
+                       : Vec3(a + Vec3(rng.normal(), rng.normal(), rng.normal()) * 60);
+    const double bound = segment_distance_lower_bound(zone, a, b);
+    // Radii around the bound, and exactly on it, where only the pad decides.
+    const double pick = rng.uniform();
+    const double r = pick < 0.3   ? bound
+                     : pick < 0.6 ? bound * rng.uniform(0.9, 1.1)
+                                  : rng.uniform(0, 200);
+    const bool beyond = surely_beyond(zone, a, b, r);
+    CHECK(beyond == surely_beyond(zone, SegmentBox(a, b), r));  // the per-segment box: the same
+    if (beyond) {
+      ++held;
+      CHECK(bound >= r);
+    } else if (bound >= r) {
+      ++doubted;
+    }
+  }
+  CHECK(held > 1000);    // the test does skip pairs
+  CHECK(doubted > 100);  // ... and leaves the close calls to the exact bound
+  // Non-finite geometry or radius: never "surely".
+  const ThreatZone& zone = s->zones.front();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 far(1e5, 1e5, 1e5);
+  CHECK(surely_beyond(zone, far, far, 10.0));
+  CHECK_FALSE(surely_beyond(zone, Vec3(inf, 0, 0), far, 10.0));
+  CHECK_FALSE(surely_beyond(zone, far, Vec3(0, nan, 0), 10.0));
+  CHECK_FALSE(surely_beyond(zone, far, far, inf));
+  CHECK_FALSE(surely_beyond(zone, far, far, nan));
+}

@@ -128,6 +128,7 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
   } reset{out};
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+    const SegmentBox box(path[j], path[j + 1]);
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     double reach = min_clearance < kInfinity ? std::max(min_clearance, 0.0) : kFirstClearanceReach;
     for (bool first = true;; first = false) {
@@ -141,7 +142,7 @@ double check_threats(const Scenario& s, const Waypoints& path, std::vector<Viola
       // Surely useless: l - R_hard > 0 and >= the minimum for every node.
       const auto surely_useless = [&](std::size_t o) {
         const double beyond = s.zones[o].radii.hard + std::max(min_clearance, 0.0);
-        return surely_beyond(s.zones[o], path[j], path[j + 1], beyond + 1e-9 * std::fabs(beyond));
+        return surely_beyond(s.zones[o], box, beyond + 1e-9 * std::fabs(beyond));
       };
       const std::size_t answered = threats_near_kept(
           s, path[j], path[j + 1], reach, near,

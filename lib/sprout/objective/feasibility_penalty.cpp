@@ -86,12 +86,13 @@ double feasibility_penalty(const Scenario& s, const Waypoints& path, Waypoints* 
   thread_local SegmentScan scan;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], s.evaluation.threat_step);
+    const SegmentBox box(path[j], path[j + 1]);
     SegmentPenalty segment(seg);
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     // l < R_hard only, in threat order
     threats_near_kept(s, path[j], path[j + 1], 0.0, near, [&](std::size_t o) {
       const ThreatZone& zone = s.zones[o];
-      return !surely_beyond(zone, path[j], path[j + 1], zone.radii.hard) &&
+      return !surely_beyond(zone, box, zone.radii.hard) &&
              !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= zone.radii.hard);
     });
     for (const std::size_t o : near) {

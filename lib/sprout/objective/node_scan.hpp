@@ -37,6 +37,15 @@ NodeRange nodes_within(const ThreatZone& zone, const SegmentNodes& seg, double r
 // gives every node): one node, measured first, gives a pair's search for a minimum its bound.
 std::size_t nearest_node(const ThreatZone& zone, const SegmentNodes& seg);
 
+// The box a segment [a, b] spans and the size of its end coordinates, computed once per segment
+// for surely_beyond()'s test of every zone the index answers (thousands at a time).
+struct SegmentBox {
+  Vec3 lo, hi;
+  double scale;  // |a|_1 + |b|_1
+  SegmentBox(const Vec3& a, const Vec3& b)
+      : lo(a.cwiseMin(b)), hi(a.cwiseMax(b)), scale(a.cwiseAbs().sum() + b.cwiseAbs().sum()) {}
+};
+
 // Whether segment_distance_lower_bound(zone, a, b) is surely >= r, decided without it: the
 // distance from the zone's centre to the box the segment spans (horizontal for a cylinder) is at
 // most the distance to the segment, and beyond r by a pad far above both computations' round-off.
@@ -44,17 +53,24 @@ std::size_t nearest_node(const ThreatZone& zone, const SegmentNodes& seg);
 // `segment_distance_lower_bound(...) >= r` may skip it on this first: at thousands of threats most
 // of the index's answer is beyond reach, and this test is a few comparisons instead of a root and
 // a division.
-inline bool surely_beyond(const ThreatZone& zone, const Vec3& a, const Vec3& b, double r) {
+inline bool surely_beyond(const ThreatZone& zone, const SegmentBox& box, double r) {
   const Vec3& c = zone.center;
-  const auto gap = [](double lo, double hi, double x) { return std::max({lo - x, x - hi, 0.0}); };
-  const double gx = gap(std::min(a.x(), b.x()), std::max(a.x(), b.x()), c.x());
-  const double gy = gap(std::min(a.y(), b.y()), std::max(a.y(), b.y()), c.y());
-  const double gz = zone.shape == ThreatShape::cylinder
-                        ? 0.0
-                        : gap(std::min(a.z(), b.z()), std::max(a.z(), b.z()), c.z());
-  const double scale = a.cwiseAbs().sum() + b.cwiseAbs().sum() + c.cwiseAbs().sum();
+  const double scale = box.scale + c.cwiseAbs().sum();
+  // A finite scale makes every coordinate finite, so the gaps below are plain numbers (no NaN for
+  // std::max to order).
+  if (!std::isfinite(scale)) return false;
+  const auto gap = [](double lo, double hi, double x) {
+    return std::max(std::max(lo - x, x - hi), 0.0);
+  };
+  const double gx = gap(box.lo.x(), box.hi.x(), c.x());
+  const double gy = gap(box.lo.y(), box.hi.y(), c.y());
+  const double gz = zone.shape == ThreatShape::cylinder ? 0.0 : gap(box.lo.z(), box.hi.z(), c.z());
   const double wide = r + 1e-9 * (std::fabs(r) + scale) + 1e-6;
-  return gx * gx + gy * gy + gz * gz > wide * wide && std::isfinite(scale);
+  return gx * gx + gy * gy + gz * gz > wide * wide;
+}
+
+inline bool surely_beyond(const ThreatZone& zone, const Vec3& a, const Vec3& b, double r) {
+  return surely_beyond(zone, SegmentBox(a, b), r);
 }
 
 // One segment's check nodes, and their distances to one zone at a time. Reused across segments

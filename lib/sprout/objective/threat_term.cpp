@@ -16,12 +16,13 @@ double ThreatTerm::value(const Scenario& s, const Waypoints& path) const {
   thread_local SegmentScan scan;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], step);
+    const SegmentBox box(path[j], path[j + 1]);
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     // Only a zone whose danger radius reaches the segment pays (l < L); in threat order.
     threats_near_kept(s, path[j], path[j + 1], 0.0, near, [&](std::size_t o) {
       const ThreatZone& zone = s.zones[o];
       const double L = zone.radii.danger;
-      return !surely_beyond(zone, path[j], path[j + 1], L) &&
+      return !surely_beyond(zone, box, L) &&
              !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= L);
     });
     for (const std::size_t o : near) {
@@ -65,13 +66,14 @@ double ThreatTerm::surrogate(const Scenario& s, const Waypoints& path, Waypoints
   thread_local SegmentScan scan;
   for (std::size_t j = 0; j + 1 < path.size(); ++j) {
     const SegmentNodes seg(path[j], path[j + 1], step);
+    const SegmentBox box(path[j], path[j + 1]);
     bool scanned = false;  // the segment's nodes computed (once, for all its zones)
     const double inv_m = 1.0 / static_cast<double>(seg.m);
     // The blends reach tau beyond L (l < L + tau); in threat order.
     threats_near_kept(s, path[j], path[j + 1], tau, near, [&](std::size_t o) {
       const ThreatZone& zone = s.zones[o];
       const double reach = zone.radii.danger + tau;
-      return !surely_beyond(zone, path[j], path[j + 1], reach) &&
+      return !surely_beyond(zone, box, reach) &&
              !(segment_distance_lower_bound(zone, path[j], path[j + 1]) >= reach);
     });
     for (const std::size_t o : near) {
