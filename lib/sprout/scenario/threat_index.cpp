@@ -1,6 +1,7 @@
 #include "sprout/scenario/threat_index.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point.hpp>
 #include <boost/geometry/geometries/segment.hpp>
@@ -33,6 +34,11 @@ constexpr double kAbsolutePad = 1e-6;
 constexpr double kPieceReaches = 4;
 constexpr std::size_t kMaxPieces = 256;
 
+std::uint64_t next_id() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+
 void fill_all(std::size_t n, std::vector<std::size_t>& out) {
   out.resize(n);
   std::iota(out.begin(), out.end(), std::size_t{0});
@@ -52,7 +58,7 @@ double ThreatIndex::extent(const ThreatZone& zone) {
 }
 
 ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_indexed)
-    : size_(zones.size()) {
+    : size_(zones.size()), id_(next_id()) {
   if (zones.size() < min_indexed) return;
   std::vector<double> reach;
   reach.reserve(zones.size());
@@ -62,7 +68,7 @@ ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, std::size_t min_i
 
 ThreatIndex::ThreatIndex(const std::vector<ThreatZone>& zones, const std::vector<double>& reach,
                          std::size_t min_indexed)
-    : size_(zones.size()) {
+    : size_(zones.size()), id_(next_id()) {
   if (zones.size() < min_indexed) return;
   build(zones, reach);
 }

@@ -4,6 +4,7 @@
 // query returns a superset of the threats that can matter, in ascending index order, and callers
 // keep their exact test and their order of summation: the answers are those of the plain loop.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -35,6 +36,9 @@ class ThreatIndex {
   std::size_t size() const { return size_; }
   // Whether queries go through the tree (false: below min_indexed, every threat is returned).
   bool indexed() const { return tree_ != nullptr; }
+  // A number no other index of this process has: an answer remembered for it
+  // (recent_threat_answers.hpp) is never taken for another's, even one built at the same address.
+  std::uint64_t id() const { return id_; }
 
   // Fills `out` (ascending, each once) with the threats whose extent comes within `margin`,
   // horizontally, of the segment from a to b (a = b: a point): those that meet the box it spans
@@ -62,6 +66,7 @@ class ThreatIndex {
   void build(const std::vector<ThreatZone>& zones, const std::vector<double>& reach);
   std::unique_ptr<const Tree> tree_;
   std::size_t size_;
+  std::uint64_t id_;
   double widest_ = 0;  // the largest padded extent
 };
 
