@@ -82,6 +82,9 @@ class LightField {
  private:
   LightField(const ObstacleModel& model, const CubeLattice& lattice,
              std::shared_ptr<const ThreatLookup> own, double shadow_factor, bool danger_shadow);
+  // The shadow pass of illuminate (light_shadows.cpp): shadow_zones_, all_shadowed_ and
+  // last_shadower_ for `bud`.
+  void cast_shadows(const Vec3& bud);
   bool sort_shadow(std::size_t zone);
   // A cube's light (eqs. 14-15) in two steps: before the threats' shadows (the box, the band, the
   // solid zones and the danger shadow), then the shadow and the terrain. Each returns 0 when the
