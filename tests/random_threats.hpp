@@ -2,10 +2,13 @@
 // Random threats for the tests that compare an index or a lookup with the plain loop over every
 // threat: spheres and cylinders over a square box, of every kind the scenario knows.
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sprout/base/rng.hpp"
 #include "sprout/scenario/scenario.hpp"
+#include "sprout/scenario/threat_index.hpp"
 
 namespace sprout::test {
 
@@ -31,6 +34,27 @@ inline std::vector<Threat> random_threats(std::size_t count, double side, Rng& r
     threats.push_back(t);
   }
   return threats;
+}
+
+// A scenario over a `side` x `side` x 400 m box, without a terrain, from (10, 10, 200) to the far
+// corner at 200 m, with `count` random_threats drawn from `seed`. index_every: its threat index
+// built whatever the count (min_indexed 0), so that the tree answers even for one threat;
+// otherwise the index is whatever build_derived makes.
+inline std::shared_ptr<Scenario> random_threat_scene(std::size_t count, double side,
+                                                     std::uint64_t seed, bool index_every) {
+  Rng rng(seed);
+  auto s = std::make_shared<Scenario>();
+  s->name = "random";
+  s->bounds.min = Vec3(0, 0, 0);
+  s->bounds.max = Vec3(side, side, 400);
+  s->start = Vec3(10, 10, 200);
+  s->target = Vec3(side - 10, side - 10, 200);
+  s->altitude.min = 0;
+  s->altitude.max = 400;
+  s->threats = random_threats(count, side, rng);
+  build_derived(*s);
+  if (index_every) s->threat_index = std::make_shared<const ThreatIndex>(s->zones, 0);
+  return s;
 }
 
 }  // namespace sprout::test

@@ -29,18 +29,7 @@ constexpr double kLookupSide = 2000;  // m, the scenes' square box (0..400 m hig
 // `count` random threats over the box (a third of them cylinders, some with radii of their own),
 // without a terrain; the scenario's own index is whatever build_derived makes.
 std::shared_ptr<Scenario> lookup_scene(std::size_t count, std::uint64_t seed) {
-  Rng rng(seed);
-  auto s = std::make_shared<Scenario>();
-  s->name = "random";
-  s->bounds.min = Vec3(0, 0, 0);
-  s->bounds.max = Vec3(kLookupSide, kLookupSide, 400);
-  s->start = Vec3(10, 10, 200);
-  s->target = Vec3(kLookupSide - 10, kLookupSide - 10, 200);
-  s->altitude.min = 0;
-  s->altitude.max = 400;
-  s->threats = test::random_threats(count, kLookupSide, rng);
-  build_derived(*s);
-  return s;
+  return test::random_threat_scene(count, kLookupSide, seed, false);
 }
 
 const std::size_t kLookupCounts[] = {0, 1, 50, 2000};

@@ -30,19 +30,7 @@ constexpr double kSide = 2000;  // m, the scenes' square box (0..400 m high)
 // A scene with its index built whatever the count (min_indexed 0), so that the tree answers even
 // for one threat.
 std::shared_ptr<Scenario> indexed_scene(std::size_t count, std::uint64_t seed) {
-  Rng rng(seed);
-  auto s = std::make_shared<Scenario>();
-  s->name = "random";
-  s->bounds.min = Vec3(0, 0, 0);
-  s->bounds.max = Vec3(kSide, kSide, 400);
-  s->start = Vec3(10, 10, 200);
-  s->target = Vec3(kSide - 10, kSide - 10, 200);
-  s->altitude.min = 0;
-  s->altitude.max = 400;
-  s->threats = test::random_threats(count, kSide, rng);
-  build_derived(*s);
-  s->threat_index = std::make_shared<const ThreatIndex>(s->zones, 0);
-  return s;
+  return test::random_threat_scene(count, kSide, seed, true);
 }
 
 // The same scene without an index: every query answers with every threat.
