@@ -235,6 +235,18 @@ TEST_CASE("plant growth: a cylinder that shadows nearly every cube leaves the ot
   }
 }
 
+namespace {
+
+// A point drawn coordinate by coordinate, x first, one draw per statement: the order of a
+// constructor's arguments is the compiler's, and the scenes must be the same under every one.
+Vec3 uniform_point(Rng& rng, const Vec3& lo, const Vec3& hi) {
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) p[k] = rng.uniform(lo[k], hi[k]);
+  return p;
+}
+
+}  // namespace
+
 TEST_CASE("plant growth: a box the grid calls empty gives every point in it an empty list") {
   for (const std::size_t count : {std::size_t{50}, std::size_t{400}}) {
     CAPTURE(count);
@@ -245,9 +257,9 @@ TEST_CASE("plant growth: a box the grid calls empty gives every point in it an e
     Rng rng(count + 41);
     std::size_t empty = 0, full = 0;
     for (int q = 0; q < 400; ++q) {
-      const Vec3 c(rng.uniform(-100, kLookupSide + 100), rng.uniform(-100, kLookupSide + 100),
-                   rng.uniform(-50, 450));
-      const Vec3 half(rng.uniform(0, 60), rng.uniform(0, 60), rng.uniform(0, 60));
+      const Vec3 c = uniform_point(rng, Vec3(-100, -100, -50),
+                                   Vec3(kLookupSide + 100, kLookupSide + 100, 450));
+      const Vec3 half = uniform_point(rng, Vec3::Zero(), Vec3(60, 60, 60));
       const Vec3 lo = c - half, hi = c + half;
       CAPTURE(lo.transpose());
       CAPTURE(hi.transpose());
@@ -255,8 +267,7 @@ TEST_CASE("plant growth: a box the grid calls empty gives every point in it an e
       (none ? empty : full) += 1;
       bool every_list_empty = true;
       for (int k = 0; k < 60; ++k) {
-        Vec3 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
-               rng.uniform(lo.z(), hi.z()));
+        Vec3 p = uniform_point(rng, lo, hi);
         if (k < 8)
           p = Vec3(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
         if (!grid.at(p).empty()) every_list_empty = false;
@@ -278,6 +289,9 @@ TEST_CASE("plant growth: partly shadowed buds keep the plain field's brightest")
   // below the line of sight come near it in plan view and so are tested cube by cube, shadowing
   // none: without them a bud has few zones to test, with them more than the field's threshold
   // (it orders the tests differently).
+  // Zones at the line's height: few and spread out, so that a bud's line of sight seldom meets
+  // another one that shadows all its cubes.
+  constexpr std::size_t kAtHeight = 12;
   for (const std::size_t low : {std::size_t{0}, std::size_t{60}}) {
     auto s = std::make_shared<Scenario>();
     s->name = "long";
@@ -288,9 +302,9 @@ TEST_CASE("plant growth: partly shadowed buds keep the plain field's brightest")
     s->altitude.min = 0;
     s->altitude.max = 400;
     Rng rng(low + 5);
-    for (std::size_t i = 0; i < 30; ++i) {
+    for (std::size_t i = 0; i < kAtHeight; ++i) {
       Threat t;
-      t.center = Vec3(rng.uniform(500, 19000), rng.uniform(300, 700), rng.uniform(150, 250));
+      t.center = uniform_point(rng, Vec3(500, 100, 120), Vec3(19000, 900, 280));
       t.radius = rng.uniform(10, 40);
       if (i % 3 == 0) t.shape = ThreatShape::cylinder;
       if (i % 6 == 0) {
@@ -302,7 +316,7 @@ TEST_CASE("plant growth: partly shadowed buds keep the plain field's brightest")
     for (std::size_t i = 0; i < low; ++i) {
       Threat t;
       t.shape = ThreatShape::cylinder;
-      t.center = Vec3(rng.uniform(0, 20000), rng.uniform(480, 520), 40);
+      t.center = uniform_point(rng, Vec3(0, 480, 40), Vec3(20000, 520, 40));
       t.radius = rng.uniform(5, 20);
       t.z_min = 0;
       t.z_max = 80;
@@ -319,12 +333,16 @@ TEST_CASE("plant growth: partly shadowed buds keep the plain field's brightest")
         plant_growth::LightField field(model, lattice, 0.5, danger);
         std::size_t partly = 0;
         for (int q = 0; q < 16; ++q) {
-          // Before one of the first 30 zones (at the line's height), its centre off the bud's
-          // line of sight by up to its radius, its nearest cube clear of its danger zone.
-          const ThreatZone& z = s->zones[rng.index(30)];
-          const double off = rng.uniform(0.2, 1.0) * z.radii.hard;
-          const Vec3 bud = z.center + Vec3(-(z.radii.danger + rng.uniform(60, 200)),
-                                           rng.uniform() < 0.5 ? off : -off, 0);
+          // Before one of the first kAtHeight zones (at the line's height), its nearest cube clear
+          // of its danger zone, its centre off the bud's line of sight by its solid radius give or
+          // take 30 m: its shadow, a tube of that radius toward the target, then holds some of
+          // the cubes (which lie within 50 m of the bud) and misses others.
+          const std::size_t o = rng.index(kAtHeight);
+          const ThreatZone& z = s->zones[o];
+          const double off = std::max(0.0, model.radius(o) + rng.uniform(-30, 30));
+          const double before = z.radii.danger + rng.uniform(60, 200);
+          const double side = rng.uniform() < 0.5 ? off : -off;
+          const Vec3 bud = z.center + Vec3(-before, side, 0);
           CAPTURE(q);
           CAPTURE(bud.transpose());
           field.illuminate(bud);
